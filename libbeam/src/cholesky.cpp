@@ -97,6 +97,7 @@ Cholesky::Cholesky(int n, const std::vector<int>& colptr, const std::vector<int>
   s.c.nmethods = 1;
   s.c.method[0].ordering = CHOLMOD_GIVEN;
   s.c.postorder = 1;
+  relax_supernodes(&s.c);
   s.L = cholmod_analyze_p(&A, perm.data(), nullptr, 0, &s.c);
   if (!s.L) throw NumericalError("CHOLMOD symbolic analysis failed");
   adapt_openmp_threads();

@@ -23,6 +23,14 @@ Eigen::MatrixXd cholmod_solve_dense(cholmod_factor* L, cholmod_common* c, const 
   return X;
 }
 
+void relax_supernodes(cholmod_common* c) {
+  // Columns below which a supernode is always merged, or merged while its explicit zeros stay
+  // below zrelax[0] (80 %), zrelax[1] (10 %), zrelax[2] (5 %): twice to eight times the defaults.
+  c->nrelax[0] = 32;
+  c->nrelax[1] = 64;
+  c->nrelax[2] = 128;
+}
+
 long cholmod_factor_entries(const cholmod_factor* L) { return static_cast<long>(L->is_super ? L->xsize : L->nzmax); }
 
 }  // namespace cbm::beam::detail

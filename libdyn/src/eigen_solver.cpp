@@ -42,8 +42,13 @@ struct RawMode {
 /// the eigenvalue error becomes second order in the eigenvector error.
 Complex refine(Complex lam, const Eigen::VectorXcd& q, const SparseMatrix& K, const SparseMatrix& D,
                const SparseMatrix& M) {
-  const Eigen::VectorXcd Mq = M.cast<Complex>() * q, Dq = D.cast<Complex>() * q, Kq = K.cast<Complex>() * q;
-  const Complex m = q.dot(Mq), d = q.dot(Dq), k = q.dot(Kq);
+  // q^H X q for a real X from real products: with q = a + i b, (a - i b)^T X (a + i b).
+  const Eigen::VectorXd a = q.real(), b = q.imag();
+  auto form = [&](const SparseMatrix& X) {
+    const Eigen::VectorXd Xa = X * a, Xb = X * b;
+    return Complex(a.dot(Xa) + b.dot(Xb), a.dot(Xb) - b.dot(Xa));
+  };
+  const Complex m = form(M), d = form(D), k = form(K);
   if (std::abs(m) == 0.0) return lam;
   const Complex disc = std::sqrt(d * d - 4.0 * m * k);
   const Complex r1 = (-d + disc) / (2.0 * m), r2 = (-d - disc) / (2.0 * m);
