@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "element.hpp"
 
@@ -67,7 +68,7 @@ struct ElementBlocks {
   Eigen::Matrix3d Dsel;  // S^T D S per unit N_a N_b: M(ac, bd) = NN[a][b] Dsel(c, d)
 };
 
-void element_blocks(const SectionMesh& mesh, const Element& e, bool want_E, ElementBlocks& k) {
+void element_blocks(const SectionMesh& mesh, const Element& e, ElementBlocks& k) {
   const int n = node_count(e.type), n3 = 3 * n;
   k.n = n;
   const Eigen::Matrix<double, 6, 6> D = beam_frame_stiffness(mesh.materials[e.material], e.theta1, e.theta3);
@@ -89,8 +90,7 @@ void element_blocks(const SectionMesh& mesh, const Element& e, bool want_E, Elem
     }
     // DB[r][3b + d] = (D B)(r, b d), rows contiguous so that the inner loops vectorise.
     double DB[6][27];
-    if (want_E)
-      for (int b = 0; b < n; ++b)
+    for (int b = 0; b < n; ++b)
         for (int d = 0; d < 3; ++d) {
           int row[2];
           double val[2];
@@ -104,11 +104,9 @@ void element_blocks(const SectionMesh& mesh, const Element& e, bool want_E, Elem
         b_column(c, d2[a], d3[a], row, val);
         const int i = 3 * a + c;
         const double w0 = w * val[0], w1 = w * val[1];
-        if (want_E) {
-          const double* r0 = DB[row[0]];
-          const double* r1 = DB[row[1]];
-          for (int j = 0; j < n3; ++j) k.E[i][j] += w0 * r0[j] + w1 * r1[j];
-        }
+        const double* r0 = DB[row[0]];
+        const double* r1 = DB[row[1]];
+        for (int j = 0; j < n3; ++j) k.E[i][j] += w0 * r0[j] + w1 * r1[j];
         // B(:, ac)^T D S(:, bd) = (w0 D(row0, kSRow[d]) + w1 D(row1, kSRow[d])) N_b
         double P[3];
         for (int d = 0; d < 3; ++d) P[d] = w0 * D(row[0], kSRow[d]) + w1 * D(row[1], kSRow[d]);
@@ -174,7 +172,7 @@ Operators assemble_operators(const SectionMesh& mesh) {
   ElementBlocks k;
   Eigen::Matrix<double, 27, 6> Ge;
   for (const Element& e : mesh.elements) {
-    element_blocks(mesh, e, true, k);
+    element_blocks(mesh, e, k);
     const int n = k.n, n3 = 3 * n;
     for (int b = 0; b < n; ++b)
       for (int d = 0; d < 3; ++d) Ge.row(3 * b + d) = g_row(mesh.nodes, e.nodes[b], d);
@@ -219,32 +217,104 @@ Operators assemble_operators(const SectionMesh& mesh) {
 
 void coupling_products(const SectionMesh& mesh, const Eigen::MatrixXd& X, Eigen::MatrixXd& CX, Eigen::MatrixXd& CtX,
                        Eigen::MatrixXd& MX) {
-  const long kcols = X.cols();
-  CX = Eigen::MatrixXd::Zero(X.rows(), kcols);
-  CtX = Eigen::MatrixXd::Zero(X.rows(), kcols);
-  MX = Eigen::MatrixXd::Zero(X.rows(), kcols);
-  ElementBlocks k;
-  Eigen::Matrix<double, 27, Eigen::Dynamic, 0, 27, 8> Xe(27, kcols), cx(27, kcols), ctx(27, kcols), mx(27, kcols);
+  // Matrix-free at the quadrature points, without forming the element blocks of C and M (that
+  // would cost (3n)^2 per point, this 3n): with u = N X (the warping, through S) and eps = B X,
+  //   C X   = sum w B^T (D S u),   C^T X = sum w N^T S^T (D eps),   M X = sum w N^T S^T D S u,
+  // on the rules the assembly uses (stiffness rule for C, product rule for M).
+  constexpr int kMax = 8;  // columns per call (the analysis passes 2)
+  const int kc = static_cast<int>(X.cols());
+  if (kc > kMax) throw std::invalid_argument("coupling_products: more than 8 columns");
+  const long ld = X.rows();
+  CX = Eigen::MatrixXd::Zero(ld, kc);
+  CtX = Eigen::MatrixXd::Zero(ld, kc);
+  MX = Eigen::MatrixXd::Zero(ld, kc);
+  const double* x = X.data();
+  double* cx = CX.data();
+  double* ctx = CtX.data();
+  double* mx = MX.data();
   for (const Element& e : mesh.elements) {
-    element_blocks(mesh, e, false, k);
-    const int n = k.n, n3 = 3 * n;
+    const int n = node_count(e.type);
+    const Eigen::Matrix<double, 6, 6> D = beam_frame_stiffness(mesh.materials[e.material], e.theta1, e.theta3);
+    double xe[9][3][kMax], ce[9][3][kMax] = {}, cte[9][3][kMax] = {}, me[9][3][kMax] = {};
     for (int a = 0; a < n; ++a)
-      for (int c = 0; c < 3; ++c) Xe.row(3 * a + c) = X.row(3 * e.nodes[a] + c);
-    cx.setZero();
-    ctx.setZero();
-    mx.setZero();
-    for (int i = 0; i < n3; ++i)
-      for (int j = 0; j < n3; ++j) {
-        cx.row(i) += k.C[i][j] * Xe.row(j);
-        ctx.row(j) += k.C[i][j] * Xe.row(i);
-        mx.row(i) += (k.NN[i / 3][j / 3] * k.Dsel(i % 3, j % 3)) * Xe.row(j);
+      for (int c = 0; c < 3; ++c)
+        for (int j = 0; j < kc; ++j) xe[a][c][j] = x[j * ld + 3 * e.nodes[a] + c];
+    auto warping = [&](const Shape& s, double (&u)[3][kMax]) {
+      for (int c = 0; c < 3; ++c)
+        for (int j = 0; j < kc; ++j) {
+          double v = 0.0;
+          for (int a = 0; a < n; ++a) v += s.N[a] * xe[a][c][j];
+          u[c][j] = v;
+        }
+    };
+    for (const QuadPoint& q : stiffness_rule(e.type)) {
+      const Shape s = shape(e.type, q.xi, q.eta);
+      const Jacobian J = jacobian(mesh, e, s);
+      const double w = q.w * J.det;
+      double d2[9], d3[9];
+      for (int a = 0; a < n; ++a) {
+        d2[a] = J.d2(s, a);
+        d3[a] = J.d3(s, a);
       }
+      double u[3][kMax], eps[6][kMax] = {};
+      warping(s, u);
+      for (int a = 0; a < n; ++a)
+        for (int c = 0; c < 3; ++c) {
+          int row[2];
+          double val[2];
+          b_column(c, d2[a], d3[a], row, val);
+          for (int j = 0; j < kc; ++j) {
+            eps[row[0]][j] += val[0] * xe[a][c][j];
+            eps[row[1]][j] += val[1] * xe[a][c][j];
+          }
+        }
+      double sig[6][kMax], t[3][kMax];  // sig = D S u (Voigt, 6), t = S^T D eps (3)
+      for (int r = 0; r < 6; ++r)
+        for (int j = 0; j < kc; ++j) {
+          double v = 0.0;
+          for (int d = 0; d < 3; ++d) v += D(r, kSRow[d]) * u[d][j];
+          sig[r][j] = w * v;
+        }
+      for (int d = 0; d < 3; ++d)
+        for (int j = 0; j < kc; ++j) {
+          double v = 0.0;
+          for (int r = 0; r < 6; ++r) v += D(r, kSRow[d]) * eps[r][j];
+          t[d][j] = w * v;
+        }
+      for (int a = 0; a < n; ++a)
+        for (int c = 0; c < 3; ++c) {
+          int row[2];
+          double val[2];
+          b_column(c, d2[a], d3[a], row, val);
+          for (int j = 0; j < kc; ++j) {
+            ce[a][c][j] += val[0] * sig[row[0]][j] + val[1] * sig[row[1]][j];
+            cte[a][c][j] += s.N[a] * t[c][j];
+          }
+        }
+    }
+    for (const QuadPoint& q : product_rule(e.type)) {
+      const Shape s = shape(e.type, q.xi, q.eta);
+      const double w = q.w * jacobian(mesh, e, s).det;
+      double u[3][kMax], t[3][kMax];
+      warping(s, u);
+      for (int c = 0; c < 3; ++c)
+        for (int j = 0; j < kc; ++j) {
+          double v = 0.0;
+          for (int d = 0; d < 3; ++d) v += D(kSRow[c], kSRow[d]) * u[d][j];
+          t[c][j] = w * v;
+        }
+      for (int a = 0; a < n; ++a)
+        for (int c = 0; c < 3; ++c)
+          for (int j = 0; j < kc; ++j) me[a][c][j] += s.N[a] * t[c][j];
+    }
     for (int a = 0; a < n; ++a)
-      for (int c = 0; c < 3; ++c) {
-        CX.row(3 * e.nodes[a] + c) += cx.row(3 * a + c);
-        CtX.row(3 * e.nodes[a] + c) += ctx.row(3 * a + c);
-        MX.row(3 * e.nodes[a] + c) += mx.row(3 * a + c);
-      }
+      for (int c = 0; c < 3; ++c)
+        for (int j = 0; j < kc; ++j) {
+          const long i = j * ld + 3 * e.nodes[a] + c;
+          cx[i] += ce[a][c][j];
+          ctx[i] += cte[a][c][j];
+          mx[i] += me[a][c][j];
+        }
   }
 }
 

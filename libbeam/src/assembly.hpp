@@ -32,7 +32,7 @@ struct LowerCsc {
 };
 
 /// What the analysis needs from the element loop. C and M are never stored: R = C G and L = M G are
-/// accumulated directly, and products with C, C^T and M are formed element by element when needed.
+/// accumulated directly, and products with C, C^T and M are formed matrix-free, element by element, when needed.
 struct Operators {
   NodeGraph graph;
   LowerCsc E;
@@ -49,7 +49,8 @@ struct MassMoments {
 Operators assemble_operators(const SectionMesh& mesh);
 MassMoments mass_moments(const SectionMesh& mesh);
 
-/// CX = C X, CtX = C^T X and MX = M X for a block X (3 n_nodes x k), element by element.
+/// CX = C X, CtX = C^T X and MX = M X for a block X (3 n_nodes x k, k <= 8), matrix-free at the
+/// quadrature points of each element.
 void coupling_products(const SectionMesh& mesh, const Eigen::MatrixXd& X, Eigen::MatrixXd& CX, Eigen::MatrixXd& CtX,
                        Eigen::MatrixXd& MX);
 
