@@ -172,22 +172,34 @@ std::vector<RawMode> solve_gyroscopic(const SparseMatrix& Kt, const SparseMatrix
     nu = es.eigenvalues();
     X = es.eigenvectors();
   } else {
-    // Restarted Arnoldi can stall when a conjugate pair straddles the wanted set; a larger subspace
-    // (retry) resolves it.
+    // The cost of an Arnoldi pass grows with the square of the subspace, so a small one (2.2 nev)
+    // is tried first with few restarts: on the blades measured it converges in one or two passes,
+    // at 60-70 % of the time of 3 nev. Close to 2 nev the restarts can stall (a conjugate pair
+    // straddling the wanted set), so when the small subspace has not converged after 4 restarts
+    // the solve starts again with 3 nev and 1000 restarts, then with larger subspaces.
+    struct Attempt {
+      int ncv, restarts;
+    };
+    const int small = std::min(2 * n, nev + 2 + (6 * nev) / 5);
+    std::vector<Attempt> attempts{{small, 4}};
+    for (int ncv = std::min(2 * n, 3 * nev);; ncv = std::min(2 * n, 2 * ncv)) {
+      attempts.push_back({ncv, 1000});
+      if (ncv >= 2 * n || ncv > 8 * nev) break;
+    }
     bool done = false;
-    for (int ncv = std::min(2 * n, 3 * nev); !done; ncv = std::min(2 * n, 2 * ncv)) {
-      Spectra::GenEigsSolver<GyroOp> eigs(op, nev, ncv);
+    for (const Attempt& a : attempts) {
+      Spectra::GenEigsSolver<GyroOp> eigs(op, nev, a.ncv);
       eigs.init();
       // 1e-10: the Ritz values are refined below by the quadratic Rayleigh quotient.
-      eigs.compute(Spectra::SortRule::LargestMagn, 1000, 1e-10);
+      eigs.compute(Spectra::SortRule::LargestMagn, a.restarts, 1e-10);
       if (eigs.info() == Spectra::CompInfo::Successful) {
         nu = eigs.eigenvalues();
         X = eigs.eigenvectors();
         done = true;
-      } else if (ncv >= 2 * n || ncv > 8 * nev) {
-        throw NumericalError("modes: Arnoldi did not converge");
+        break;
       }
     }
+    if (!done) throw NumericalError("modes: Arnoldi did not converge");
   }
   std::vector<RawMode> out;
   const double big = 1e-12 * nu.cwiseAbs().maxCoeff();

@@ -125,8 +125,12 @@ TEST(FanPlot, BranchesCarryTheLabelsOfTheModesAtNominal) {
   for (std::size_t i = 0; i < fp.modes.size(); ++i) {
     const TrackedMode& t = fp.modes[i];
     // Branches are listed in ascending frequency at nominal, so branch i is mode i there (the same
-    // solver on the same speed: frequencies equal to the solver's tolerance).
-    EXPECT_NEAR(t.frequency_hz.back() / nominal.modes[i].frequency_hz, 1.0, 1e-8) << i;
+    // solver on the same speed: frequencies equal to the solver's accuracy). That is about 1e-8 here:
+    // the Arnoldi tolerance (1e-10 on the shift-inverted eigenvalues) leaves up to 1e-8 in the lowest
+    // frequency after the Rayleigh-quotient refinement (1.0e-8 measured; 5e-10 with a tolerance of
+    // 1e-12), and the sweep's steady state (continued from the speed before) and the single solve's
+    // (from rest) agree to Newton's tolerance (3e-9 in flap 1 measured).
+    EXPECT_NEAR(t.frequency_hz.back() / nominal.modes[i].frequency_hz, 1.0, 5e-8) << i;
     EXPECT_EQ(t.kind, nominal.modes[i].kind) << i;
     EXPECT_EQ(t.order, nominal.modes[i].order) << i;
   }
