@@ -54,8 +54,6 @@ Eigen::VectorXd second_derivative(const PeriodicProblem& pb, const PeriodicSolut
   return s.E * c;
 }
 
-Controls to_controls(double th0, double th1c, double th1s, double shaft) { return {th0, th1c, th1s, shaft}; }
-
 /// Mean nodal aerodynamic loads of a solution over the revolution (free DOFs) [N, N m].
 Eigen::VectorXd mean_aero_loads(const PeriodicProblem& pb, const PeriodicSolution& s) {
   const BladeAero& b = pb.blade();
