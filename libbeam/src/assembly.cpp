@@ -59,6 +59,25 @@ inline void b_column(int c, double d2, double d3, int (&row)[2], double (&val)[2
   }
 }
 
+// Shape functions, integration weight (rule weight times det J) and the x2, x3 derivatives of the
+// n shape functions at one quadrature point of an element.
+struct PointGeometry {
+  Shape s;
+  double w;
+  double d2[9], d3[9];
+};
+
+PointGeometry point_geometry(const SectionMesh& mesh, const Element& e, const QuadPoint& q, int n) {
+  PointGeometry g{shape(e.type, q.xi, q.eta), 0.0, {}, {}};
+  const Jacobian J = jacobian(mesh, e, g.s);
+  g.w = q.w * J.det;
+  for (int a = 0; a < n; ++a) {
+    g.d2[a] = J.d2(g.s, a);
+    g.d3[a] = J.d3(g.s, a);
+  }
+  return g;
+}
+
 // Element blocks of E, C (rows: B side (a, c) = 3a + c; columns: S side (b, d)) and N N^T.
 struct ElementBlocks {
   int n = 0;
@@ -80,14 +99,11 @@ void element_blocks(const SectionMesh& mesh, const Element& e, ElementBlocks& k)
     for (int b = 0; b < n; ++b) k.NN[a][b] = 0.0;
 
   for (const QuadPoint& q : stiffness_rule(e.type)) {
-    const Shape s = shape(e.type, q.xi, q.eta);
-    const Jacobian J = jacobian(mesh, e, s);
-    const double w = q.w * J.det;
-    double d2[9], d3[9];
-    for (int a = 0; a < n; ++a) {
-      d2[a] = J.d2(s, a);
-      d3[a] = J.d3(s, a);
-    }
+    const PointGeometry g = point_geometry(mesh, e, q, n);
+    const Shape& s = g.s;
+    const double w = g.w;
+    const double* d2 = g.d2;
+    const double* d3 = g.d3;
     // DB[r][3b + d] = (D B)(r, b d), rows contiguous so that the inner loops vectorise.
     double DB[6][27];
     for (int b = 0; b < n; ++b)
@@ -248,49 +264,38 @@ void coupling_products(const SectionMesh& mesh, const Eigen::MatrixXd& X, Eigen:
         }
     };
     for (const QuadPoint& q : stiffness_rule(e.type)) {
-      const Shape s = shape(e.type, q.xi, q.eta);
-      const Jacobian J = jacobian(mesh, e, s);
-      const double w = q.w * J.det;
-      double d2[9], d3[9];
-      for (int a = 0; a < n; ++a) {
-        d2[a] = J.d2(s, a);
-        d3[a] = J.d3(s, a);
-      }
-      double u[3][kMax], eps[6][kMax] = {};
-      warping(s, u);
+      const PointGeometry g = point_geometry(mesh, e, q, n);
+      int row[9][3][2];  // B column of (a, c): two (Voigt row, value) pairs
+      double val[9][3][2];
       for (int a = 0; a < n; ++a)
-        for (int c = 0; c < 3; ++c) {
-          int row[2];
-          double val[2];
-          b_column(c, d2[a], d3[a], row, val);
+        for (int c = 0; c < 3; ++c) b_column(c, g.d2[a], g.d3[a], row[a][c], val[a][c]);
+      double u[3][kMax], eps[6][kMax] = {};
+      warping(g.s, u);
+      for (int a = 0; a < n; ++a)
+        for (int c = 0; c < 3; ++c)
           for (int j = 0; j < kc; ++j) {
-            eps[row[0]][j] += val[0] * xe[a][c][j];
-            eps[row[1]][j] += val[1] * xe[a][c][j];
+            eps[row[a][c][0]][j] += val[a][c][0] * xe[a][c][j];
+            eps[row[a][c][1]][j] += val[a][c][1] * xe[a][c][j];
           }
-        }
       double sig[6][kMax], t[3][kMax];  // sig = D S u (Voigt, 6), t = S^T D eps (3)
       for (int r = 0; r < 6; ++r)
         for (int j = 0; j < kc; ++j) {
           double v = 0.0;
           for (int d = 0; d < 3; ++d) v += D(r, kSRow[d]) * u[d][j];
-          sig[r][j] = w * v;
+          sig[r][j] = g.w * v;
         }
       for (int d = 0; d < 3; ++d)
         for (int j = 0; j < kc; ++j) {
           double v = 0.0;
           for (int r = 0; r < 6; ++r) v += D(r, kSRow[d]) * eps[r][j];
-          t[d][j] = w * v;
+          t[d][j] = g.w * v;
         }
       for (int a = 0; a < n; ++a)
-        for (int c = 0; c < 3; ++c) {
-          int row[2];
-          double val[2];
-          b_column(c, d2[a], d3[a], row, val);
+        for (int c = 0; c < 3; ++c)
           for (int j = 0; j < kc; ++j) {
-            ce[a][c][j] += val[0] * sig[row[0]][j] + val[1] * sig[row[1]][j];
-            cte[a][c][j] += s.N[a] * t[c][j];
+            ce[a][c][j] += val[a][c][0] * sig[row[a][c][0]][j] + val[a][c][1] * sig[row[a][c][1]][j];
+            cte[a][c][j] += g.s.N[a] * t[c][j];
           }
-        }
     }
     for (const QuadPoint& q : product_rule(e.type)) {
       const Shape s = shape(e.type, q.xi, q.eta);
