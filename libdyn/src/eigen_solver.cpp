@@ -155,7 +155,7 @@ std::vector<RawMode> solve_symmetric(const SparseMatrix& Kt, const SparseMatrix&
 }
 
 std::vector<RawMode> solve_gyroscopic(const SparseMatrix& Kt, const SparseMatrix& M, const SparseMatrix& D,
-                                      double sigma, int want, bool dense) {
+                                      double sigma, int want, bool dense, int first_subspace, int& subspace) {
   const int n = static_cast<int>(M.rows());
   SparseMatrix Q = Kt + sigma * D + (sigma * sigma) * M;
   SparseMatrix DsM = D + sigma * M;
@@ -173,21 +173,22 @@ std::vector<RawMode> solve_gyroscopic(const SparseMatrix& Kt, const SparseMatrix
     X = es.eigenvectors();
   } else {
     // The cost of an Arnoldi pass grows with the square of the subspace, so a small one (2.2 nev)
-    // is tried first with few restarts: on the blades measured it converges in one or two passes,
-    // at 60-70 % of the time of 3 nev. Close to 2 nev the restarts can stall (a conjugate pair
-    // straddling the wanted set), so when the small subspace has not converged after 4 restarts
-    // the solve starts again with 3 nev and 1000 restarts, then with larger subspaces.
+    // is tried first with few restarts: on the UH-60A blades it converges in one or two passes, at
+    // 60-70 % of the time of 3 nev. Close to 2 nev the restarts can stall (a conjugate pair
+    // straddling the wanted set), so when the small subspace has not converged after 3 restarts the
+    // solve starts again with 3 nev and 1000 restarts, then with larger subspaces. Attempts below
+    // `first_subspace` are skipped (the fan plot passes what converged at the previous speed).
     struct Attempt {
       int ncv, restarts;
     };
-    const int small = std::min(2 * n, nev + 2 + (6 * nev) / 5);
-    std::vector<Attempt> attempts{{small, 4}};
+    std::vector<Attempt> attempts{{std::min(2 * n, nev + 2 + (6 * nev) / 5), 3}};
     for (int ncv = std::min(2 * n, 3 * nev);; ncv = std::min(2 * n, 2 * ncv)) {
       attempts.push_back({ncv, 1000});
       if (ncv >= 2 * n || ncv > 8 * nev) break;
     }
     bool done = false;
     for (const Attempt& a : attempts) {
+      if (a.ncv < first_subspace && &a != &attempts.back()) continue;
       Spectra::GenEigsSolver<GyroOp> eigs(op, nev, a.ncv);
       eigs.init();
       // 1e-10: the Ritz values are refined below by the quadratic Rayleigh quotient.
@@ -195,6 +196,7 @@ std::vector<RawMode> solve_gyroscopic(const SparseMatrix& Kt, const SparseMatrix
       if (eigs.info() == Spectra::CompInfo::Successful) {
         nu = eigs.eigenvalues();
         X = eigs.eigenvectors();
+        subspace = a.ncv;
         done = true;
         break;
       }
@@ -271,11 +273,12 @@ Modes solve_linearised(const BeamSystem& sys, double omega, const SparseMatrix& 
   const double ws = 0.1 * (omega > 0 ? std::min(omega, sys.frequency_scale) : sys.frequency_scale);
   const bool dense = n <= opt.dense_limit;
   std::vector<RawMode> raw;
+  int subspace = 0;
   if (opt.problem == EigenProblem::Symmetric) {
     raw = solve_symmetric(Kt, M, -ws * ws, want, dense);
   } else {
     const SparseMatrix D = omega * G1 + sys.C;
-    raw = solve_gyroscopic(Kt, M, D, -ws, want, dense);
+    raw = solve_gyroscopic(Kt, M, D, -ws, want, dense, opt.subspace, subspace);
   }
   std::sort(raw.begin(), raw.end(), [](const RawMode& a, const RawMode& b) {
     return std::abs(a.lambda.imag()) != std::abs(b.lambda.imag()) ? std::abs(a.lambda.imag()) < std::abs(b.lambda.imag())
@@ -284,6 +287,7 @@ Modes solve_linearised(const BeamSystem& sys, double omega, const SparseMatrix& 
   Modes out;
   out.omega = omega;
   out.problem = opt.problem;
+  out.subspace = subspace;
   for (const auto& r : raw) {
     if (static_cast<int>(out.modes.size()) == opt.modes) break;
     Mode m;

@@ -77,6 +77,7 @@ FanPlot compute_fanplot(const RotorModel& rotor, const FanPlotOptions& opt) {
     }
     if (static_cast<int>(m.modes.size()) < opt.modes)
       throw NumericalError("fanplot: fewer modes than asked (coarse mesh?)");
+    eo.subspace = m.subspace;  // the next speed starts from the subspace that converged here
     std::vector<int> pick(opt.modes, -1);
     if (k == 0) {
       tracks.resize(opt.modes);

@@ -143,6 +143,34 @@ std::string read_all(const std::filesystem::path& f) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+TEST(FanPlot, ArnoldiSubspaceDoesNotChangeTheModes) {
+  // The gyroscopic solver tries a small Arnoldi subspace first and larger ones when it does not
+  // converge; the fan plot starts each speed from the subspace that converged at the one before.
+  // Whichever subspace converges, the modes are the same to the solver's accuracy (see above).
+  const RotorModel r = crossing_rotor();
+  FanPlotOptions fo;
+  fo.mesh.elements = 16;
+  const BeamSystem sys = build_beam_system(r.blade, fo.mesh);
+  EigenOptions o;
+  o.modes = 4;
+  const Modes first = solve_modes(sys, 6.0, o);
+  ASSERT_GT(first.subspace, 0) << "solved densely: the test needs the Arnoldi solver";
+  o.subspace = first.subspace + 1;  // skips the subspace that converged
+  const Modes larger = solve_modes(sys, 6.0, o);
+  EXPECT_GT(larger.subspace, first.subspace);
+  ASSERT_EQ(larger.modes.size(), first.modes.size());
+  for (std::size_t i = 0; i < first.modes.size(); ++i) {
+    EXPECT_NEAR(larger.modes[i].frequency_hz / first.modes[i].frequency_hz, 1.0, 5e-8) << i;
+    EXPECT_EQ(larger.modes[i].kind, first.modes[i].kind) << i;
+  }
+  // The sweep passes it on: the same modes at the same speed as a sweep's last point.
+  fo.speeds_rpm = {test::rpm_of(3.0), test::rpm_of(6.0)};
+  fo.modes = 4;
+  const FanPlot fp = compute_fanplot(r, fo);
+  for (std::size_t i = 0; i < fp.modes.size(); ++i)
+    EXPECT_NEAR(fp.modes[i].frequency_hz.back() / first.modes[i].frequency_hz, 1.0, 5e-8) << i;
+}
+
 TEST(FanPlot, PictureStatesTheAnalysisAndLabelsThePerRevLines) {
   // A hand-made fan plot: one flap mode at 2.5 Hz over 0..300 rpm (nominal 250 rpm = 4.17 Hz).
   FanPlot fp;

@@ -43,6 +43,7 @@ struct Modes {
   double omega = 0.0;  // rotor speed [rad/s]
   EigenProblem problem = EigenProblem::Gyroscopic;
   std::vector<Mode> modes;  // ascending frequency
+  int subspace = 0;         // Arnoldi subspace the gyroscopic solve converged with (0: dense or symmetric)
 };
 
 struct EigenOptions {
@@ -55,6 +56,10 @@ struct EigenOptions {
   /// Linearise about the deflected blade (default) or the undeformed one.
   SteadyModel steady = SteadyModel::Nonlinear;
   SteadyOptions steady_options{};
+  /// Smallest Arnoldi subspace the gyroscopic solver tries (0: its own first choice). The fan plot
+  /// passes the one the previous speed converged with, so a blade on which the small first subspace
+  /// does not converge pays for that failure once per sweep, not at every speed.
+  int subspace = 0;
 };
 
 /// Sets each mode's order within its kind (1, 2, ... in the given order, which must be ascending
