@@ -107,12 +107,12 @@ void element_blocks(const SectionMesh& mesh, const Element& e, ElementBlocks& k)
     // DB[r][3b + d] = (D B)(r, b d), rows contiguous so that the inner loops vectorise.
     double DB[6][27];
     for (int b = 0; b < n; ++b)
-        for (int d = 0; d < 3; ++d) {
-          int row[2];
-          double val[2];
-          b_column(d, d2[b], d3[b], row, val);
-          for (int r = 0; r < 6; ++r) DB[r][3 * b + d] = D(r, row[0]) * val[0] + D(r, row[1]) * val[1];
-        }
+      for (int d = 0; d < 3; ++d) {
+        int row[2];
+        double val[2];
+        b_column(d, d2[b], d3[b], row, val);
+        for (int r = 0; r < 6; ++r) DB[r][3 * b + d] = D(r, row[0]) * val[0] + D(r, row[1]) * val[1];
+      }
     for (int a = 0; a < n; ++a)
       for (int c = 0; c < 3; ++c) {
         int row[2];

@@ -1,6 +1,7 @@
 #pragma once
 // What the two CHOLMOD wrappers (cholesky.cpp: analyse and factorise once; refactor_cholesky.cpp: keep
-// the symbolic analysis, redo the numbers) share once a factor exists. Private: includes cholmod.h.
+// the symbolic analysis, redo the numbers) share: the supernode setting of the analysis, and the
+// dense solve and factor size once a factor exists. Private: includes cholmod.h.
 #include <cholmod.h>
 
 #include <Eigen/Core>

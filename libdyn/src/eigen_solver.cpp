@@ -186,7 +186,7 @@ std::vector<RawMode> solve_gyroscopic(const SparseMatrix& Kt, const SparseMatrix
       attempts.push_back({ncv, 1000});
       if (ncv >= 2 * n || ncv > 8 * nev) break;
     }
-    bool done = false;
+    subspace = 0;
     for (const Attempt& a : attempts) {
       if (a.ncv < first_subspace && &a != &attempts.back()) continue;
       Spectra::GenEigsSolver<GyroOp> eigs(op, nev, a.ncv);
@@ -197,11 +197,10 @@ std::vector<RawMode> solve_gyroscopic(const SparseMatrix& Kt, const SparseMatrix
         nu = eigs.eigenvalues();
         X = eigs.eigenvectors();
         subspace = a.ncv;
-        done = true;
         break;
       }
     }
-    if (!done) throw NumericalError("modes: Arnoldi did not converge");
+    if (subspace == 0) throw NumericalError("modes: Arnoldi did not converge");
   }
   std::vector<RawMode> out;
   const double big = 1e-12 * nu.cwiseAbs().maxCoeff();
