@@ -1,7 +1,8 @@
-# libaero tests: airfoil tables and models, inflow models (each alone, no structure).
+# libaero tests: airfoil tables and models, inflow models, the vortex wake (each alone, no structure).
 add_executable(test_aero
   test_airfoil.cpp
   test_inflow.cpp
+  test_wake_kernel.cpp
 )
 target_link_libraries(test_aero PRIVATE cbm::aero GTest::gtest_main cbm_warnings)
 target_compile_definitions(test_aero PRIVATE CBM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
