@@ -23,6 +23,8 @@ struct VortexWake::State {
   Model model;
   WakeInflow result;
   bool has_result = false;
+  int azimuths = 1;  // of the coupling's grid at the last update
+  int jobs = 1;
 };
 
 namespace {
@@ -34,6 +36,18 @@ constexpr double kMinimumCt = 1e-5;
 // Glauert's momentum inflow of the rigid wake: Newton iterations and tolerance on lambda_i [-].
 constexpr int kMomentumIterations = 50;
 constexpr double kMomentumTolerance = 1e-12;
+// Core of the bound vortex in chords: the bound circulation stands for vorticity spread over the chord,
+// whose field a chord away peaks near gamma / 2 = Gamma / (2 c) (a uniform chordwise sheet); the Vatistas
+// core of that peak, Gamma / (2 sqrt(2) pi rc), has rc = c / (sqrt(2) pi) = 0.225 c [-].
+constexpr double kBoundCoreChords = 0.225;
+// The same radius is the least core a lifting-line point sees: a blade averages what a passing vortex
+// induces over its chord, so that seen from the lifting line no vortex is thinner than a chordwise sheet
+// (a lifting line would otherwise turn a close blade-vortex passage into a spike the blade does not feel) [-].
+constexpr double kLiftingLineCoreChords = kBoundCoreChords;
+// Least core, in chords, of the near-wake lattice's lines in the velocity that moves the wake: the
+// lattice resolves the span finer than the chord near the tip, and its lines, thinner, would wind round one
+// another within a step; a lifting line resolves nothing finer than its chord [-].
+constexpr double kNearConvectionCoreChords = 0.5;
 // A step counts as dividing the near wake when the quotient is an integer to this tolerance [-].
 constexpr double kWhole = 1e-9;
 
@@ -300,6 +314,8 @@ const WakeInflow& VortexWake::update(const LiftingLine& ll, const RotorFlow& flo
     allocate(state_->model);
   }
   State& st = *state_;
+  st.azimuths = d.azimuths;
+  st.jobs = jobs;
   Model& w = st.model;
   const Topology& t = w.topo;
   if (flow.mu > 0.0 && spec_.prescribed == PrescribedWake::Landgrebe)
@@ -318,24 +334,27 @@ const WakeInflow& VortexWake::update(const LiftingLine& ll, const RotorFlow& flo
   growth.strength = wake::mean_tip_strength(w);
   growth.coefficient = spec_.growth_coefficient;
   wake::fill_cores(w, growth);
+  w.bound_core = std::max(growth.initial, kBoundCoreChords * rotor_.tip_chord_m / rotor_.radius_m);
+  w.near_convection_core = kNearConvectionCoreChords * rotor_.tip_chord_m / rotor_.radius_m;
+  w.lifting_line_core = kLiftingLineCoreChords * rotor_.tip_chord_m / rotor_.radius_m;
 
   WakeResiduals res;
-  if (!spec_.free || !w.has_geometry) {
-    wake::Prescription p;
-    const bool hover = flow.mu == 0.0 && flow.lambda_free == 0.0;
-    p.kind = spec_.prescribed == PrescribedWake::Automatic ? (hover ? PrescribedWake::Landgrebe : PrescribedWake::Rigid)
-                                                           : spec_.prescribed;
-    p.ct = std::max(std::abs(ct), kMinimumCt);
-    p.solidity = rotor_.blades * rotor_.tip_chord_m / (std::numbers::pi * rotor_.radius_m);
-    p.twist_deg = rotor_.twist_deg;
-    p.mu = flow.mu;
-    p.lambda = momentum_inflow(p.ct, flow);
-    wake::prescribe(w, p);
-  }
+  wake::Prescription p;
+  const bool hover = flow.mu == 0.0 && flow.lambda_free == 0.0;
+  p.kind = spec_.prescribed == PrescribedWake::Automatic ? (hover ? PrescribedWake::Landgrebe : PrescribedWake::Rigid)
+                                                         : spec_.prescribed;
+  p.ct = std::max(std::abs(spec_.prescribed_ct > 0.0 ? spec_.prescribed_ct : ct), kMinimumCt);
+  p.solidity = rotor_.blades * rotor_.tip_chord_m / (std::numbers::pi * rotor_.radius_m);
+  p.twist_deg = rotor_.twist_deg;
+  p.mu = flow.mu;
+  p.lambda = momentum_inflow(p.ct, flow);
+  if (!spec_.free || !w.has_geometry) wake::prescribe(w, p);
   wake::place_junction(w);
-  wake::extend(w, spec_);
+  const Vector3d carried(p.mu, 0.0, -p.lambda);
+  if (spec_.free) wake::carry_sheets(w, p);
+  wake::extend(w, spec_, spec_.free ? &carried : nullptr);
   if (spec_.free) {
-    const wake::Relaxation r = wake::relax(w, spec_, jobs);
+    const wake::Relaxation r = wake::relax(w, spec_, p, jobs);
     res.geometry = r.rms;
     res.geometry_max = r.max;
     res.iterations = r.iterations;
@@ -346,7 +365,6 @@ const WakeInflow& VortexWake::update(const LiftingLine& ll, const RotorFlow& flo
   std::vector<wake::SegmentSet> sets;
   wake::all_segments(w, jobs, sets);
   const std::vector<std::vector<Eigen::Matrix3Xd>> v = wake::station_velocities(w, sets, jobs);
-
   // Back onto the coupling's azimuths, interpolated in the blade's rotating frame.
   WakeInflow out;
   out.blades = rotor_.blades;
@@ -381,6 +399,43 @@ const WakeInflow& VortexWake::update(const LiftingLine& ll, const RotorFlow& flo
   st.result = std::move(out);
   st.has_result = true;
   return st.result;
+}
+
+Eigen::MatrixXd VortexWake::lambda_influence() const {
+  if (!state_ || !state_->has_result) throw InputError(source_, "vortex wake", "no influence map before the first update");
+  const Model& w = state_->model;
+  const Topology& t = w.topo;
+  const int n = t.stations, nt = state_->azimuths, L = t.lines, P = t.slices;
+  const double mb = 8.0 * (static_cast<double>(L * P * n) * (L * P * n) + static_cast<double>(L * nt * n) * (L * nt * n)) / 1e6;
+  if (mb > spec_.memory_limit_mb)
+    fail(source_, "inflow.memory_limit_mb",
+         fmt::format("the influence map of {} unknowns needs {:.0f} MB, more than {:.0f} MB", L * nt * n, mb, spec_.memory_limit_mb));
+  const Eigen::MatrixXd D = wake::station_influence(w, state_->jobs);  // v_z at slices from loading at slices
+  // Loading at slice t from the coupling's samples, lambda at azimuth j from the slices (periodic cubic;
+  // v_z does not turn with the blade frame).
+  Eigen::MatrixXd Win = Eigen::MatrixXd::Zero(P, nt), Wout = Eigen::MatrixXd::Zero(nt, P);
+  for (int s = 0; s < P; ++s) {
+    const Stencil st = stencil(s * t.dpsi, nt);
+    for (int k = 0; k < 4; ++k) Win(s, st.index[static_cast<std::size_t>(k)]) += st.weight[static_cast<std::size_t>(k)];
+  }
+  for (int j = 0; j < nt; ++j) {
+    const Stencil st = stencil(kTwoPi * j / nt, P);
+    for (int k = 0; k < 4; ++k) Wout(j, st.index[static_cast<std::size_t>(k)]) += st.weight[static_cast<std::size_t>(k)];
+  }
+  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(L * nt * n, L * nt * n);
+  for (int a = 0; a < L; ++a)
+    for (int b = 0; b < L; ++b)
+      for (int i = 0; i < n; ++i)
+        for (int k = 0; k < n; ++k) {
+          // The (a, i) <- (b, k) block over time: -Wout D_block Win.
+          Eigen::MatrixXd block(P, P);
+          for (int s = 0; s < P; ++s)
+            for (int u = 0; u < P; ++u) block(s, u) = D((a * P + s) * n + i, (b * P + u) * n + k);
+          const Eigen::MatrixXd c = -Wout * block * Win;
+          for (int j = 0; j < nt; ++j)
+            for (int jj = 0; jj < nt; ++jj) C((a * nt + j) * n + i, (b * nt + jj) * n + k) = c(j, jj);
+        }
+  return C;
 }
 
 WakeGeometry VortexWake::geometry() const {

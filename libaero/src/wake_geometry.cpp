@@ -9,8 +9,8 @@
 //     k1 = -0.25 (CT / sigma + 0.001 theta_tw),  k2 = -(1.41 + 0.0141 theta_tw) sqrt(CT / 2),
 // theta_tw the linear twist [deg] (negative for washout), r0 the release radius. Landgrebe's inner-sheet
 // constants were not available in a source we could check: here the inboard sheet contracts with the tip
-// vortex (same r / r0) and descends at the tip vortex's far-wake rate k2 from the blade on (faster than the
-// tip vortex before the first blade passage, as Landgrebe observed).
+// vortex (same r / r0) and descends with the momentum inflow lambda, as the free wake carries it
+// (wake_relaxation.cpp).
 //
 // Rigid (forward flight, climb, and any flight when asked): every marker moves from where it was shed
 // with the free stream and the uniform momentum inflow, (mu, 0, -lambda) per radian of age (the
@@ -33,7 +33,7 @@ Vector3d prescribed_position(const Vector3d& E, double zeta, Law law, const Pres
   if (p.kind == PrescribedWake::Landgrebe) {
     const double ratio = c.A + (1.0 - c.A) * std::exp(-c.Lambda * zeta);
     const double passage = 2.0 * std::numbers::pi / blades;
-    double z = c.k2 * zeta;
+    double z = -p.lambda * zeta;
     if (law == Law::Tip) z = zeta <= passage ? c.k1 * zeta : c.k1 * passage + c.k2 * (zeta - passage);
     return {ratio * E.x(), ratio * E.y(), E.z() + z};
   }
@@ -98,7 +98,35 @@ void place_junction(Model& w) {
     }
 }
 
-void extend(Model& w, const WakeSpec& spec) {
+void carry_sheets(Model& w, const Prescription& p) {
+  const Topology& t = w.topo;
+  const Vector3d v(p.mu, 0.0, -p.lambda);
+  const bool axial = p.mu == 0.0;
+  for (int line = 0; line < t.lines; ++line)
+    for (int s = 0; s < t.slices; ++s) {
+      Slice& sl = w.slices[static_cast<std::size_t>(line)][static_cast<std::size_t>(s)];
+      for (int m = t.near + 1; m <= t.ages; ++m) {
+        const int k = m - t.near;
+        const double rot = earlier_rotation(t, k);
+        const Slice& from = w.slices[static_cast<std::size_t>(line)][static_cast<std::size_t>(earlier_slice(t, s, k))];
+        // In axial flight the sheet contracts with the tip vortex it lies inside (same radius ratio since the
+        // junction), so that the free tip vortex never passes through the carried lines.
+        double ratio = 1.0;
+        if (axial) {
+          const Vector3d tip0 = from.far_at(t, t.near, t.tip_line()), tip = sl.far_at(t, m, t.tip_line());
+          const double r0 = std::hypot(tip0.x(), tip0.y());
+          if (r0 > 0.0) ratio = std::hypot(tip.x(), tip.y()) / r0;
+        }
+        for (int f = 0; f < t.inboard; ++f) {
+          Vector3d x = rotate_z(from.far_at(t, t.near, f), rot);
+          x.x() *= ratio, x.y() *= ratio;
+          sl.far_at(t, m, f) = x + (k * t.dpsi) * v;
+        }
+      }
+    }
+}
+
+void extend(Model& w, const WakeSpec& spec, const Vector3d* carried) {
   const Topology& t = w.topo;
   const int M = t.ages, span = std::min(t.steps, t.ages - t.near);
   // Velocity of every far line's last marker over the last `span` steps of its life [R per rad].
@@ -113,7 +141,15 @@ void extend(Model& w, const WakeSpec& spec) {
       vs.resize(static_cast<std::size_t>(t.far_lines));
       for (int f = 0; f < t.far_lines; ++f) {
         const Vector3d x0 = rotate_z(before.far_at(t, M - span, f), earlier_rotation(t, span));
-        vs[static_cast<std::size_t>(f)] = (sl.far_at(t, M, f) - x0) / (span * t.dpsi);
+        Vector3d vf = (sl.far_at(t, M, f) - x0) / (span * t.dpsi);
+        // In axial flight the far wake is a cylinder: the continuation keeps the end's radius.
+        const Vector3d& end = sl.far_at(t, M, f);
+        const double rho = std::hypot(end.x(), end.y());
+        if (w.free_stream.x() == 0.0 && rho > 0.0) {
+          const Vector3d radial(end.x() / rho, end.y() / rho, 0.0);
+          vf -= vf.dot(radial) * radial;
+        }
+        vs[static_cast<std::size_t>(f)] = carried ? *carried : vf;
       }
       const Vector3d& tip = sl.far_at(t, M, t.tip_line());
       const double speed = vs[static_cast<std::size_t>(t.tip_line())].norm();

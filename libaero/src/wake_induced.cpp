@@ -3,6 +3,8 @@
 // (cbm::parallel_for); each chunk sums its segments in a fixed order, so the result does not depend on the
 // number of threads.
 #include <algorithm>
+#include <array>
+#include <utility>
 
 #include "cbm/core/threads.hpp"
 #include "wake_model.hpp"
@@ -32,25 +34,44 @@ void evaluate(const std::vector<SegmentSet>& sets, const std::vector<Evaluation>
     const Task& task = tasks[k];
     const Evaluation& ev = evaluations[task.evaluation];
     const SegmentSet& set = sets[static_cast<std::size_t>(ev.slice)];
-    const std::size_t all = set.segments.size();
-    // Ranges to sum: recent [0, recent_end) without the excluded bound vortex, old [recent_end, all).
-    std::size_t ranges[3][2] = {{0, 0}, {0, 0}, {0, 0}};
-    int count = 0;
-    if (range != SegmentRange::Old) {
-      if (ev.exclude_blade >= 0) {
-        const std::size_t b0 = set.bound_per_blade * static_cast<std::size_t>(ev.exclude_blade);
-        const std::size_t b1 = b0 + set.bound_per_blade;
-        ranges[count][0] = 0, ranges[count][1] = b0, ++count;
-        ranges[count][0] = b1, ranges[count][1] = set.recent_end, ++count;
-      } else {
-        ranges[count][0] = 0, ranges[count][1] = set.recent_end, ++count;
-      }
+    // The range asked for, less the excluded bound vortex and near-wake lattice (both inside the recent part).
+    std::size_t lo = range == SegmentRange::Old ? set.recent_end : 0;
+    std::size_t hi = range == SegmentRange::Recent ? set.recent_end : set.segments.size();
+    std::array<std::pair<std::size_t, std::size_t>, 4> cut{};
+    int cuts = 0;
+    if (ev.exclude_sheet) {
+      cut[static_cast<std::size_t>(cuts++)] = {set.sheet_recent[0], set.sheet_recent[1]};
+      cut[static_cast<std::size_t>(cuts++)] = {set.sheet_old[0], set.sheet_old[1]};
     }
-    if (range != SegmentRange::Recent) ranges[count][0] = set.recent_end, ranges[count][1] = all, ++count;
+    if (ev.exclude_bound >= 0) {
+      const std::size_t b0 = set.bound_per_blade * static_cast<std::size_t>(ev.exclude_bound);
+      cut[static_cast<std::size_t>(cuts++)] = {b0, b0 + set.bound_per_blade};
+    }
+    const int near_cut = ev.exclude_near >= 0 ? ev.exclude_near : ev.own_near;
+    if (near_cut >= 0)
+      cut[static_cast<std::size_t>(cuts++)] = {set.near_begin[static_cast<std::size_t>(near_cut)],
+                                               set.near_end[static_cast<std::size_t>(near_cut)]};
+    const bool own = ev.exclude_near < 0 && ev.own_near >= 0 && range != SegmentRange::Old;
+    std::sort(cut.begin(), cut.begin() + cuts);
+    std::array<std::pair<std::size_t, std::size_t>, 5> ranges{};
+    int count = 0;
+    std::size_t from = lo;
+    for (int c = 0; c < cuts; ++c) {
+      const auto [a, b] = cut[static_cast<std::size_t>(c)];
+      if (a > from && from < hi) ranges[static_cast<std::size_t>(count++)] = {from, std::min(a, hi)};
+      from = std::max(from, b);
+    }
+    if (hi > from) ranges[static_cast<std::size_t>(count++)] = {from, hi};
     for (Eigen::Index i = task.begin; i < task.end; ++i) {
       const Vector3d p = ev.points->col(i);
       Vector3d v = Vector3d::Zero();
-      for (int r = 0; r < count; ++r) v += induced_at(set.segments, ranges[r][0], ranges[r][1], p);
+      for (int r = 0; r < count; ++r)
+        if (ranges[static_cast<std::size_t>(r)].second > ranges[static_cast<std::size_t>(r)].first)
+          v += induced_at(set.segments, ranges[static_cast<std::size_t>(r)].first, ranges[static_cast<std::size_t>(r)].second, p,
+                          ev.min_core);
+      if (own)
+        v += induced_at(set.segments, set.near_begin[static_cast<std::size_t>(ev.own_near)],
+                        set.near_end[static_cast<std::size_t>(ev.own_near)], p);
       ev.velocity->col(i) += v;
     }
   });
@@ -73,10 +94,39 @@ std::vector<std::vector<Eigen::Matrix3Xd>> station_velocities(const Model& w, co
       for (int i = 0; i < t.stations; ++i) p.col(i) = sl.stations[static_cast<std::size_t>(i)];
       Eigen::Matrix3Xd& v = out[static_cast<std::size_t>(line)][static_cast<std::size_t>(s)];
       v.setZero(3, t.stations);
-      evals.push_back({s, &p, &v, blade_of_line(t, line)});
+      evals.push_back({s, &p, &v, blade_of_line(t, line), -1, false, w.lifting_line_core, blade_of_line(t, line)});
     }
   evaluate(sets, evals, SegmentRange::All, jobs);
   return out;
+}
+
+Eigen::MatrixXd station_influence(const Model& w, int jobs) {
+  const Topology& t = w.topo;
+  const int n = t.stations, times = static_cast<int>(w.loading.front().size());
+  std::vector<SegmentSet> unit(static_cast<std::size_t>(t.slices));
+  parallel_for(unit.size(), jobs, [&](std::size_t s, int) { build_segments(w, static_cast<int>(s), unit[s], SegmentUse::Influence); });
+  Eigen::MatrixXd D = Eigen::MatrixXd::Zero(t.lines * t.slices * n, t.lines * times * n);
+  parallel_for(static_cast<std::size_t>(D.rows()), jobs, [&](std::size_t row, int) {
+    const int i = static_cast<int>(row) % n, ls = static_cast<int>(row) / n;
+    const int line = ls / t.slices, s = ls % t.slices;
+    const SegmentSet& set = unit[static_cast<std::size_t>(s)];
+    const Vector3d& p = w.slices[static_cast<std::size_t>(line)][static_cast<std::size_t>(s)].stations[static_cast<std::size_t>(i)];
+    const std::size_t all = set.segments.size();
+    std::vector<double> vx(all), vy(all), vz(all);
+    // As station_velocities: the lifting-line core floor for all but the own near-wake lattice.
+    const std::size_t own = static_cast<std::size_t>(blade_of_line(t, line));
+    const std::size_t n0 = set.near_begin[own], n1 = set.near_end[own];
+    segment_contributions(set.segments, 0, n0, p, vx.data(), vy.data(), vz.data(), w.lifting_line_core);
+    segment_contributions(set.segments, n0, n1, p, vx.data() + n0, vy.data() + n0, vz.data() + n0);
+    segment_contributions(set.segments, n1, all, p, vx.data() + n1, vy.data() + n1, vz.data() + n1, w.lifting_line_core);
+    const std::size_t b0 = set.bound_per_blade * own;
+    for (std::size_t j = 0; j < all; ++j) {
+      if (j >= b0 && j < b0 + set.bound_per_blade) continue;  // the own bound vortex
+      for (const StrengthTerm& term : set.terms[j])
+        if (term.index >= 0 && term.coef != 0.0) D(static_cast<Eigen::Index>(row), term.index) += term.coef * vz[j];
+    }
+  });
+  return D;
 }
 
 }  // namespace cbm::aero::wake

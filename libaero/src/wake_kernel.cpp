@@ -26,7 +26,8 @@ __attribute__((target_clones("avx2", "default")))
 void block_contributions(const double* __restrict ax, const double* __restrict ay, const double* __restrict az,
                          const double* __restrict bx, const double* __restrict by, const double* __restrict bz,
                          const double* __restrict g, const double* __restrict c4, std::size_t n, double px,
-                         double py, double pz, double* __restrict fx, double* __restrict fy, double* __restrict fz) {
+                         double py, double pz, double min_c4, double* __restrict fx, double* __restrict fy,
+                         double* __restrict fz) {
   for (std::size_t k = 0; k < n; ++k) {
     const double ox = bx[k] - ax[k], oy = by[k] - ay[k], oz = bz[k] - az[k];
     const double r1x = px - ax[k], r1y = py - ay[k], r1z = pz - az[k];
@@ -39,7 +40,8 @@ void block_contributions(const double* __restrict ax, const double* __restrict a
     const double n1 = std::sqrt(r1x * r1x + r1y * r1y + r1z * r1z) + kTinyDenominator;
     const double n2 = std::sqrt(r2x * r2x + r2y * r2y + r2z * r2z) + kTinyDenominator;
     const double t = (ox * r1x + oy * r1y + oz * r1z) / n1 - (ox * r2x + oy * r2y + oz * r2z) / n2;
-    const double den = std::sqrt(c4[k] * l2 * l2 + c2 * c2) + kTinyDenominator;
+    const double core4 = c4[k] > min_c4 ? c4[k] : min_c4;
+    const double den = std::sqrt(core4 * l2 * l2 + c2 * c2) + kTinyDenominator;
     const double f = g[k] * t / den;
     fx[k] = f * cx;
     fy[k] = f * cy;
@@ -47,13 +49,14 @@ void block_contributions(const double* __restrict ax, const double* __restrict a
   }
 }
 
-Vector3d sum_range(const VortexSegments& s, std::size_t begin, std::size_t end, double px, double py, double pz) {
+Vector3d sum_range(const VortexSegments& s, std::size_t begin, std::size_t end, double px, double py, double pz,
+                   double min_c4) {
   double fx[kBlock], fy[kBlock], fz[kBlock];
   double u = 0.0, v = 0.0, w = 0.0;
   for (std::size_t j = begin; j < end; j += kBlock) {
     const std::size_t n = std::min(kBlock, end - j);
     block_contributions(s.ax.data() + j, s.ay.data() + j, s.az.data() + j, s.bx.data() + j, s.by.data() + j,
-                        s.bz.data() + j, s.strength.data() + j, s.core4.data() + j, n, px, py, pz, fx, fy, fz);
+                        s.bz.data() + j, s.strength.data() + j, s.core4.data() + j, n, px, py, pz, min_c4, fx, fy, fz);
     for (std::size_t k = 0; k < n; ++k) {
       u += fx[k];
       v += fy[k];
@@ -104,13 +107,27 @@ void add_induced(const VortexSegments& segments, std::size_t begin, std::size_t 
   end = std::min(end, segments.size());
   if (begin >= end) return;
   for (Eigen::Index i = 0; i < points.cols(); ++i)
-    velocity.col(i) += sum_range(segments, begin, end, points(0, i), points(1, i), points(2, i));
+    velocity.col(i) += sum_range(segments, begin, end, points(0, i), points(1, i), points(2, i), 0.0);
 }
 
-Vector3d induced_at(const VortexSegments& segments, std::size_t begin, std::size_t end, const Vector3d& p) {
+void segment_contributions(const VortexSegments& s, std::size_t begin, std::size_t end, const Vector3d& p, double* vx,
+                           double* vy, double* vz, double min_core) {
+  const double min_c4 = min_core * min_core * min_core * min_core;
+  end = std::min(end, s.size());
+  for (std::size_t j = begin; j < end; j += kBlock) {
+    const std::size_t n = std::min(kBlock, end - j);
+    block_contributions(s.ax.data() + j, s.ay.data() + j, s.az.data() + j, s.bx.data() + j, s.by.data() + j,
+                        s.bz.data() + j, s.strength.data() + j, s.core4.data() + j, n, p.x(), p.y(), p.z(), min_c4,
+                        vx + (j - begin), vy + (j - begin), vz + (j - begin));
+  }
+}
+
+Vector3d induced_at(const VortexSegments& segments, std::size_t begin, std::size_t end, const Vector3d& p,
+                    double min_core) {
   end = std::min(end, segments.size());
   if (begin >= end) return Vector3d::Zero();
-  return sum_range(segments, begin, end, p.x(), p.y(), p.z());
+  const double m2 = min_core * min_core;
+  return sum_range(segments, begin, end, p.x(), p.y(), p.z(), m2 * m2);
 }
 
 }  // namespace cbm::aero

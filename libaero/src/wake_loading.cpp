@@ -2,7 +2,8 @@
 // into the far wake's lines, and the core radius of every age.
 //
 // Roll-up (after the rolled-up wake of CAMRAD II, Johnson, "A General Free Wake Geometry Calculation for
-// Wings and Rotors", AHS Forum 51, 1995): the panel of the largest |Gamma| (the peak) splits the span. The
+// Wings and Rotors", AHS Forum 51, 1995): the panel of the peak circulation (of the sign of the blade's net
+// circulation) splits the span. The
 // trailed vorticity outboard of it, Gamma_peak in all, forms the tip vortex, released at its centroid;
 // the trailed vorticity inboard of it (-Gamma_peak) is kept as `inboard` lines, each carrying a group of
 // consecutive edges at the group's centroid, so that the inboard sheet is not lumped into one root
@@ -47,9 +48,15 @@ void roll_up(const Topology& topo, const std::vector<double>& edge_r, const Eige
     Loading& L = out[static_cast<std::size_t>(row)];
     L.gamma.resize(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) L.gamma[static_cast<std::size_t>(i)] = gamma(row, i);
+    // The peak of the loading's sign: the blade's net circulation decides (a blade lifting up with some
+    // negative loading at its root keeps its tip vortex at the positive peak).
+    double net = 0.0;
+    for (int i = 0; i < n; ++i)
+      net += L.gamma[static_cast<std::size_t>(i)] * (edge_r[static_cast<std::size_t>(i + 1)] - edge_r[static_cast<std::size_t>(i)]);
+    const double sign = net < 0.0 ? -1.0 : 1.0;
     int p = 0;
     for (int i = 1; i < n; ++i)
-      if (std::abs(L.gamma[static_cast<std::size_t>(i)]) > std::abs(L.gamma[static_cast<std::size_t>(p)])) p = i;
+      if (sign * L.gamma[static_cast<std::size_t>(i)] > sign * L.gamma[static_cast<std::size_t>(p)]) p = i;
     L.peak = p;
     const double scale = std::abs(L.gamma[static_cast<std::size_t>(p)]);
     auto G = [&](int i) { return i < 0 || i >= n ? 0.0 : L.gamma[static_cast<std::size_t>(i)]; };
@@ -60,7 +67,11 @@ void roll_up(const Topology& topo, const std::vector<double>& edge_r, const Eige
     std::vector<int> end(static_cast<std::size_t>(K));
     for (int f = 0; f < K; ++f) end[static_cast<std::size_t>(f)] = (f + 1) * (p + 1) / K - 1;
     L.ring.assign(static_cast<std::size_t>(K), 0.0);
-    for (int f = 0; f < K; ++f) L.ring[static_cast<std::size_t>(f)] = G(end[static_cast<std::size_t>(f)]);
+    L.ring_panel.assign(static_cast<std::size_t>(K), -1);
+    for (int f = 0; f < K; ++f) {
+      L.ring[static_cast<std::size_t>(f)] = G(end[static_cast<std::size_t>(f)]);
+      L.ring_panel[static_cast<std::size_t>(f)] = end[static_cast<std::size_t>(f)];
+    }
     L.line.assign(static_cast<std::size_t>(K + 1), 0.0);
     for (int f = 0; f <= K; ++f) {
       const double inner = f == 0 ? 0.0 : L.ring[static_cast<std::size_t>(f - 1)];
@@ -81,6 +92,7 @@ void roll_up(const Topology& topo, const std::vector<double>& edge_r, const Eige
       L.sheet_core[static_cast<std::size_t>(f)] = kSheetCore * width;
     }
     L.weights[static_cast<std::size_t>(K)] = centroid_weights(t, p + 1, n, scale);
+    L.inboard_core = kSheetCore * (edge_r[static_cast<std::size_t>(p)] - edge_r.front());
   }
 }
 

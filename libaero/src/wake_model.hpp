@@ -9,6 +9,7 @@
 // line f (0 .. inboard - 1 the inboard sheet, inboard the tip vortex); age `near` of a far line is the
 // centroid of its edges' near-wake markers. Continuation: points j = 1 .. ext_count at ages ages + j
 // ext_factor. A marker of age m at slice s was shed at time index t = s - m (mod slices).
+#include <array>
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -70,11 +71,13 @@ struct Slice {
 /// The loading of one lifting line at one shedding time and its roll-up into the far wake.
 struct Loading {
   std::vector<double> gamma;   // panel circulation [stations]
-  int peak = 0;                // panel of the largest |gamma|
+  int peak = 0;                // panel of the peak circulation (of the sign of the net circulation)
   std::vector<double> ring;    // far-wake rings between far lines f and f + 1 [far_lines - 1]
+  std::vector<int> ring_panel; // the panel whose circulation each ring carries (-1: none) [far_lines - 1]
   std::vector<double> line;    // far-line circulation [far_lines] (sum zero)
   std::vector<std::vector<std::pair<int, double>>> weights;  // per far line: (edge, weight), weights sum 1
   std::vector<double> sheet_core;  // per far line: core floor of a line standing for a sheet [R] (0: tip)
+  double inboard_core = 0.0;       // core of the inboard sheet lumped into one line: half its span [R]
 };
 
 /// Everything of one wake.
@@ -86,6 +89,9 @@ struct Model {
   std::vector<double> core;                   // core radius [R] at half steps: core[2 m] at age m, [2 m + 1]
                                               // at age m + 1/2, for ages 0 .. ages + ext_max ext_factor
   Vector3d free_stream = Vector3d::Zero();    // (mu, 0, -lambda_free) [Omega R]
+  double bound_core = 0.0;                    // core of the bound vortices [R]
+  double near_convection_core = 0.0;          // least core of the near-wake lattice moving the wake [R]
+  double lifting_line_core = 0.0;             // least core the lifting-line points see [R]
   bool has_geometry = false;
 
   double core_at_half(int twice_age) const;
@@ -142,19 +148,47 @@ struct LandgrebeConstants {
 LandgrebeConstants landgrebe(double ct, double solidity, double twist_deg);
 /// The far-wake markers at the junction age (centroids of their edges' near-wake markers).
 void place_junction(Model& w);
-/// The straight continuation of every far line beyond the computed ages, far_wake_radii from the hub.
-void extend(Model& w, const WakeSpec& spec);
+/// The inboard lines of the free wake: from the junction on, carried by the free stream and the uniform
+/// momentum inflow, (mu, 0, -lambda) per radian of age (Prescription::mu, lambda); in axial flight
+/// contracting with the tip vortex.
+void carry_sheets(Model& w, const Prescription& p);
+/// The straight continuation of every far line beyond the computed ages, far_wake_radii from the hub:
+/// each end point carried on with the velocity of its last revolution (prescribed wakes; in axial flight
+/// without its radial part), or with `carried` (the free wake: a velocity of its own, not of its end, which
+/// would feed back on the end's motion) [Omega R].
+void extend(Model& w, const WakeSpec& spec, const Vector3d* carried = nullptr);
 
 /// wake_segments.cpp: the vortex segments of the whole rotor at slice s.
+/// A segment's circulation as a sum of panel circulations at shedding times: index (line * times + t) * n +
+/// panel of the model's loading (times = loading rows per line), coefficient +-1.
+struct StrengthTerm {
+  int index = -1;
+  double coef = 0.0;
+};
+using StrengthTerms = std::array<StrengthTerm, 2>;
+
 struct SegmentSet {
   VortexSegments segments;
+  std::vector<StrengthTerms> terms;  // per segment, filled when built for the influence map
   std::size_t bound_per_blade = 0;  // blade k's bound vortex is [k n, (k + 1) n)
   std::size_t recent_end = 0;       // [0, recent_end): bound, near wake and far wake younger than one revolution
+  std::vector<std::size_t> near_begin, near_end;  // blade k's near-wake lattice is [near_begin[k], near_end[k])
+  std::size_t sheet_recent[2] = {0, 0};  // the inboard sheets of all blades younger than one revolution
+  std::size_t sheet_old[2] = {0, 0};     // and older (continuation included)
 };
-void build_segments(const Model& w, int s, SegmentSet& out);
+/// What a segment set is for.
+enum class SegmentUse {
+  Loading,     // the current circulation (negligible segments left out): induced velocity at the lifting line
+  Convection,  // the same with the near-wake lattice's cores at least half its panels' width and half the
+               // chord, and the inboard sheet lumped into one line at its centroid with a core of half its
+               // span: the velocity that moves the tip vortices (thin lines a chord or less apart would wind
+               // round one another within a step; a few sheet lines next to the tip vortex pair up with it)
+  Influence,   // every segment whose circulation can be non-zero, of unit circulation, with its terms
+};
+void build_segments(const Model& w, int s, SegmentSet& out, SegmentUse use = SegmentUse::Loading);
 
 /// Segment sets of every slice, built in parallel (the vectors keep their capacity between calls).
-void all_segments(const Model& w, int jobs, std::vector<SegmentSet>& sets);
+void all_segments(const Model& w, int jobs, std::vector<SegmentSet>& sets, SegmentUse use = SegmentUse::Loading);
 
 /// wake_induced.cpp: induced velocity at points of a slice from its segment set.
 enum class SegmentRange { All, Recent, Old };
@@ -162,7 +196,12 @@ struct Evaluation {
   int slice = 0;
   const Eigen::Matrix3Xd* points = nullptr;
   Eigen::Matrix3Xd* velocity = nullptr;  // the result is added; as many columns as points
-  int exclude_blade = -1;                // leave this blade's bound vortex out (-1: none)
+  int exclude_bound = -1;                // leave this blade's bound vortex out (-1: none)
+  int exclude_near = -1;                 // leave this blade's near-wake lattice out (-1: none)
+  bool exclude_sheet = false;            // leave every blade's far inboard sheet out
+  double min_core = 0.0;                 // least core the points see (lifting-line points) [R]
+  int own_near = -1;                     // this blade's near-wake lattice is seen with its own cores (the
+                                         // lifting line's own trailed vorticity: its spanwise resolution)
 };
 void evaluate(const std::vector<SegmentSet>& sets, const std::vector<Evaluation>& evaluations, SegmentRange range,
               int jobs);
@@ -172,6 +211,11 @@ inline int blade_of_line(const Topology& t, int line) { return t.lines > 1 ? lin
 std::vector<std::vector<Eigen::Matrix3Xd>> station_velocities(const Model& w, const std::vector<SegmentSet>& sets,
                                                                int jobs);
 
+/// The linear map from the loading (columns: (line * times + t) * n + panel, times = loading rows per line)
+/// to v_z at the stations of every line and slice (rows: (line * slices + s) * n + station), for the
+/// geometry and roll-up of the model [Omega R per Omega R^2].
+Eigen::MatrixXd station_influence(const Model& w, int jobs);
+
 /// wake_relaxation.cpp: relaxes the free wake in the field of the current loading.
 struct Relaxation {
   std::vector<double> history;  // RMS change per iteration [R]
@@ -179,6 +223,6 @@ struct Relaxation {
   int iterations = 0;
   bool converged = false;
 };
-Relaxation relax(Model& w, const WakeSpec& spec, int jobs);
+Relaxation relax(Model& w, const WakeSpec& spec, const Prescription& sheets, int jobs);
 
 }  // namespace cbm::aero::wake

@@ -5,14 +5,23 @@
 // X(psi, 0) on the lifting line, periodic in psi (Scully's relaxation; Bagai & Leishman, "Rotor free-wake
 // modeling using a pseudo-implicit relaxation algorithm", J. Aircraft 32(6), 1995). On the wake's grid
 // (equal steps in psi and zeta) a marker of age m at slice s was the marker of age m - 1 at slice s - 1, so
-// each iteration integrates along these trajectories with the trapezoidal rule in the velocities of the
-// previous geometry,
-//     X*(s, m) = X*(s - 1, m - 1) + step / 2 (V(s - 1, m - 1) + V(s, m)),
-// from the junction of near and far wake on, and relaxes X <- X + relaxation (X* - X). The near wake moves
-// with the induced velocity at the lifting-line edge where it was shed (its own roll-up within a few steps
-// is left to the far wake's centroids). Velocities from the wake older than one revolution and from the
-// continuation are recomputed every far_field_refresh iterations (their change between iterations is small);
-// convergence (RMS of |X* - X| below tolerance) counts only on an iteration with all velocities fresh.
+// each iteration integrates along these trajectories with Bagai & Leishman's five-point central difference
+// (the velocity of the cell's four corners) in the velocities of the previous geometry,
+//     X*(s, m) = X*(s - 1, m - 1) + step / 4 (V(s - 1, m - 1) + V(s - 1, m) + V(s, m - 1) + V(s, m)),
+// from the lifting line on, and relaxes X <- X + relaxation (X* - X).
+//
+// What is free. The tip vortices, in the velocity of the whole wake (with the near-wake lattice's cores
+// widened to half its panels and half the chord: a sheet). The near wake is not distorted (as CAMRAD II's):
+// each of its markers moves with the velocity at the lifting-line edge where it was shed (without the
+// edge's own bound vortex, on which it lies); its lattice, finer than the chord near the tip, would wind up
+// within a step, and its roll-up is what the far wake's centroids stand for. The inboard far-wake lines are
+// carried from the junction by the free stream and the momentum inflow (wake_geometry.cpp carry_sheets):
+// left free, a few lines standing for a diffuse sheet pair up with the tip vortex or wind round one another
+// near the shaft, and the relaxation does not settle.
+//
+// Velocities from the wake older than one revolution and from the continuation are recomputed every
+// far_field_refresh iterations (they change little between iterations); convergence (RMS of |X* - X| below
+// tolerance) counts only on an iteration with all velocities fresh.
 #include <cmath>
 #include <limits>
 
@@ -26,31 +35,35 @@ namespace {
 constexpr double kRefreshNear = 3.0;
 
 struct LineBuffers {
-  Eigen::Matrix3Xd points, recent, old, edge_points, edge_v;
-  std::vector<Vector3d> near_new, far_new, junction_v;
+  Eigen::Matrix3Xd edge_points, edge_v;  // the lifting-line edges (age 0)
+  Eigen::Matrix3Xd points, recent, old;  // the tip vortex, ages near + 1 .. ages
+  std::vector<Vector3d> near_new, tip_new;
+  Vector3d junction_v = Vector3d::Zero();
 };
 
 }  // namespace
 
-Relaxation relax(Model& w, const WakeSpec& spec, int jobs) {
+Relaxation relax(Model& w, const WakeSpec& spec, const Prescription& sheets, int jobs) {
   const Topology& t = w.topo;
-  const int L = t.lines, P = t.slices, nf = t.far_lines, J = t.near, M = t.ages, ne = t.edges;
-  const int free_ages = M - J;  // ages J + 1 .. M of the far lines
+  const int L = t.lines, P = t.slices, J = t.near, M = t.ages, ne = t.edges, K = t.tip_line();
+  const int free_ages = M - J;  // ages J + 1 .. M of the tip vortex
   std::vector<LineBuffers> buf(static_cast<std::size_t>(L * P));
   auto at = [&](int line, int s) -> LineBuffers& { return buf[static_cast<std::size_t>(line * P + s)]; };
   auto slice = [&](int line, int s) -> Slice& {
     return w.slices[static_cast<std::size_t>(line)][static_cast<std::size_t>(s)];
   };
-  auto col = [&](int m, int f) { return static_cast<Eigen::Index>((m - J - 1) * nf + f); };
   std::vector<SegmentSet> sets;
   Relaxation out;
   bool have_old = false;
   double last = std::numeric_limits<double>::infinity();
   const int refresh_every = std::max(1, spec.far_field_refresh);
+  const double quarter = 0.25 * t.dpsi;
+  const double rot = earlier_rotation(t, 1);
+  const Vector3d carried(sheets.mu, 0.0, -sheets.lambda);  // the continuation's velocity
 
   for (int it = 0; it < spec.max_iterations; ++it) {
     const bool refresh = !have_old || it % refresh_every == 0 || last < kRefreshNear * spec.tolerance;
-    all_segments(w, jobs, sets);
+    all_segments(w, jobs, sets, SegmentUse::Convection);
     std::vector<Evaluation> edges, recent, old;
     for (int line = 0; line < L; ++line)
       for (int s = 0; s < P; ++s) {
@@ -59,15 +72,15 @@ Relaxation relax(Model& w, const WakeSpec& spec, int jobs) {
         b.edge_points.resize(3, ne);
         for (int e = 0; e < ne; ++e) b.edge_points.col(e) = sl.near_at(t, 0, e);
         b.edge_v.setZero(3, ne);
-        edges.push_back({s, &b.edge_points, &b.edge_v, blade_of_line(t, line)});
-        b.points.resize(3, free_ages * nf);
-        for (int m = J + 1; m <= M; ++m)
-          for (int f = 0; f < nf; ++f) b.points.col(col(m, f)) = sl.far_at(t, m, f);
-        b.recent.setZero(3, free_ages * nf);
-        recent.push_back({s, &b.points, &b.recent, -1});
+        edges.push_back({s, &b.edge_points, &b.edge_v, blade_of_line(t, line), -1, false, w.lifting_line_core,
+                         blade_of_line(t, line)});
+        b.points.resize(3, free_ages);
+        for (int m = J + 1; m <= M; ++m) b.points.col(m - J - 1) = sl.far_at(t, m, K);
+        b.recent.setZero(3, free_ages);
+        recent.push_back({s, &b.points, &b.recent, -1, -1, false});
         if (refresh) {
-          b.old.setZero(3, free_ages * nf);
-          old.push_back({s, &b.points, &b.old, -1});
+          b.old.setZero(3, free_ages);
+          old.push_back({s, &b.points, &b.old, -1, -1, false});
         }
       }
     evaluate(sets, edges, SegmentRange::All, jobs);
@@ -80,53 +93,59 @@ Relaxation relax(Model& w, const WakeSpec& spec, int jobs) {
         for (int e = 0; e < ne; ++e) sl.edge_velocity[static_cast<std::size_t>(e)] = at(line, s).edge_v.col(e);
       }
 
-    // New geometry: near wake and junction, then the far wake age by age over all slices.
+    // New geometry, age by age over all slices: near wake, junction, tip vortex.
     for (int line = 0; line < L; ++line)
       for (int s = 0; s < P; ++s) {
         LineBuffers& b = at(line, s);
         b.near_new.assign(static_cast<std::size_t>((J + 1) * ne), Vector3d::Zero());
-        b.far_new.assign(static_cast<std::size_t>((M - J + 1) * nf), Vector3d::Zero());
-        b.junction_v.assign(static_cast<std::size_t>(nf), Vector3d::Zero());
-        const Slice& sl = slice(line, s);
-        for (int e = 0; e < ne; ++e) b.near_new[static_cast<std::size_t>(e)] = sl.near_at(t, 0, e);
-        std::vector<Vector3d> v_shed(static_cast<std::size_t>(ne));
-        for (int m = 1; m <= J; ++m) {
-          const Slice& from = slice(line, earlier_slice(t, s, m));
-          const double rot = earlier_rotation(t, m);
+        b.tip_new.assign(static_cast<std::size_t>(M - J + 1), Vector3d::Zero());
+        for (int e = 0; e < ne; ++e) b.near_new[static_cast<std::size_t>(e)] = slice(line, s).near_at(t, 0, e);
+      }
+    // A near-wake marker moves with the velocity at the lifting-line edge where it was shed.
+    auto near_velocity = [&](int line, int s, int m, int e) -> Vector3d {
+      return w.free_stream + rotate_z(at(line, earlier_slice(t, s, m)).edge_v.col(e), earlier_rotation(t, m));
+    };
+    for (int m = 1; m <= J; ++m)
+      for (int line = 0; line < L; ++line)
+        for (int s = 0; s < P; ++s) {
+          const int sp = earlier_slice(t, s, 1);
+          LineBuffers& b = at(line, s);
+          const LineBuffers& bp = at(line, sp);
           for (int e = 0; e < ne; ++e) {
-            const Vector3d v = w.free_stream + rotate_z(from.edge_velocity[static_cast<std::size_t>(e)], rot);
-            b.near_new[static_cast<std::size_t>(m * ne + e)] = rotate_z(from.near_at(t, 0, e), rot) + (m * t.dpsi) * v;
-            if (m == J) v_shed[static_cast<std::size_t>(e)] = v;
+            const Vector3d x0 = rotate_z(bp.near_new[static_cast<std::size_t>((m - 1) * ne + e)], rot);
+            const Vector3d v = rotate_z(near_velocity(line, sp, m - 1, e) + near_velocity(line, sp, m, e), rot) +
+                               near_velocity(line, s, m - 1, e) + near_velocity(line, s, m, e);
+            b.near_new[static_cast<std::size_t>(m * ne + e)] = x0 + quarter * v;
           }
         }
+    for (int line = 0; line < L; ++line)
+      for (int s = 0; s < P; ++s) {
+        LineBuffers& b = at(line, s);
         const Loading& Lj = w.loading[static_cast<std::size_t>(line)][static_cast<std::size_t>(t.shed_time(s, J))];
-        for (int f = 0; f < nf; ++f)
-          for (const auto& [e, weight] : Lj.weights[static_cast<std::size_t>(f)]) {
-            b.far_new[static_cast<std::size_t>(f)] += weight * b.near_new[static_cast<std::size_t>(J * ne + e)];
-            b.junction_v[static_cast<std::size_t>(f)] += weight * v_shed[static_cast<std::size_t>(e)];
-          }
+        b.junction_v.setZero();
+        for (const auto& [e, weight] : Lj.weights[static_cast<std::size_t>(K)]) {
+          b.tip_new[0] += weight * b.near_new[static_cast<std::size_t>(J * ne + e)];
+          b.junction_v += weight * near_velocity(line, s, J, e);
+        }
       }
-    auto velocity = [&](int line, int s, int m, int f) -> Vector3d {
+    auto velocity = [&](int line, int s, int m) -> Vector3d {
       const LineBuffers& b = at(line, s);
-      if (m == J) return b.junction_v[static_cast<std::size_t>(f)];
-      return w.free_stream + b.recent.col(col(m, f)) + b.old.col(col(m, f));
+      if (m == J) return b.junction_v;
+      return w.free_stream + b.recent.col(m - J - 1) + b.old.col(m - J - 1);
     };
-    const double half = 0.5 * t.dpsi;
     for (int m = J + 1; m <= M; ++m)
       for (int line = 0; line < L; ++line)
         for (int s = 0; s < P; ++s) {
           const int sp = earlier_slice(t, s, 1);
-          const double rot = earlier_rotation(t, 1);
           LineBuffers& b = at(line, s);
           const LineBuffers& bp = at(line, sp);
-          for (int f = 0; f < nf; ++f) {
-            const Vector3d x0 = rotate_z(bp.far_new[static_cast<std::size_t>((m - 1 - J) * nf + f)], rot);
-            const Vector3d v0 = rotate_z(velocity(line, sp, m - 1, f), rot);
-            b.far_new[static_cast<std::size_t>((m - J) * nf + f)] = x0 + half * (v0 + velocity(line, s, m, f));
-          }
+          const Vector3d x0 = rotate_z(bp.tip_new[static_cast<std::size_t>(m - 1 - J)], rot);
+          const Vector3d v = rotate_z(velocity(line, sp, m - 1) + velocity(line, sp, m), rot) + velocity(line, s, m - 1) +
+                             velocity(line, s, m);
+          b.tip_new[static_cast<std::size_t>(m - J)] = x0 + quarter * v;
         }
 
-    // Change, relaxation, continuation.
+    // Change, relaxation, the carried inboard lines, continuation.
     double sum2 = 0.0, worst = 0.0;
     long long count = 0;
     const double a = spec.relaxation;
@@ -141,15 +160,16 @@ Relaxation relax(Model& w, const WakeSpec& spec, int jobs) {
             sum2 += d.squaredNorm(), worst = std::max(worst, d.norm()), ++count;
             x += a * d;
           }
-        for (int m = J; m <= M; ++m)
-          for (int f = 0; f < nf; ++f) {
-            Vector3d& x = sl.far_at(t, m, f);
-            const Vector3d d = b.far_new[static_cast<std::size_t>((m - J) * nf + f)] - x;
-            sum2 += d.squaredNorm(), worst = std::max(worst, d.norm()), ++count;
-            x += a * d;
-          }
+        for (int m = J + 1; m <= M; ++m) {
+          Vector3d& x = sl.far_at(t, m, K);
+          const Vector3d d = b.tip_new[static_cast<std::size_t>(m - J)] - x;
+          sum2 += d.squaredNorm(), worst = std::max(worst, d.norm()), ++count;
+          x += a * d;
+        }
       }
-    extend(w, spec);
+    place_junction(w);
+    carry_sheets(w, sheets);
+    extend(w, spec, &carried);
     const double rms = std::sqrt(sum2 / static_cast<double>(std::max<long long>(count, 1)));
     out.history.push_back(rms);
     out.rms = rms, out.max = worst, out.iterations = it + 1;

@@ -56,6 +56,8 @@ void validate(const WakeSpec& s, double chord_over_radius, int blades, const std
   if (!std::isfinite(s.near_wake_deg) || s.near_wake_deg < s.azimuth_step_deg || s.near_wake_deg >= 360.0)
     fail(source, "near_wake_deg",
          fmt::format("must be at least one step ({} deg) and below 360 deg, got {}", s.azimuth_step_deg, s.near_wake_deg));
+  if (!std::isfinite(s.prescribed_ct) || s.prescribed_ct < 0.0)
+    fail(source, "prescribed_ct", fmt::format("must be 0 (from the circulation) or positive, got {}", s.prescribed_ct));
   if (s.inboard_lines < 1) fail(source, "inboard_lines", fmt::format("must be at least 1, got {}", s.inboard_lines));
   if (!std::isfinite(s.far_wake_radii) || s.far_wake_radii < 0.0)
     fail(source, "far_wake_radii", fmt::format("must be 0 or positive, got {}", s.far_wake_radii));

@@ -3,6 +3,7 @@ add_executable(test_aero
   test_airfoil.cpp
   test_inflow.cpp
   test_wake_kernel.cpp
+  test_wake_hover.cpp
 )
 target_link_libraries(test_aero PRIVATE cbm::aero GTest::gtest_main cbm_warnings)
 target_compile_definitions(test_aero PRIVATE CBM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

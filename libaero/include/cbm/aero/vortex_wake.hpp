@@ -48,8 +48,9 @@
 // Gamma = 0.5 U c cl / (Omega R^2) of every station on its azimuth grid (tip loss off: the wake has it),
 // update() returns lambda_i (and the full induced velocity) at those stations, and the residuals say how
 // much the wake and its inflow changed; iterate until the periodic solution, the trim and these residuals
-// have converged together. For a fixed geometry the induced velocity is linear and positively homogeneous
-// in the circulation (the roll-up keeps the peak, max(s Gamma) = s max(Gamma) for s > 0).
+// have converged together. For a fixed geometry and roll-up the induced velocity is linear in the
+// circulation: lambda_influence() gives that map, so that the coupling can solve loads and inflow together
+// by Newton with the wake frozen and update the wake in an outer loop (as CAMRAD II does).
 #include <memory>
 #include <string>
 #include <vector>
@@ -78,6 +79,8 @@ struct WakeSpec {
 
   // Solver settings (documented defaults; not rotor-file keys).
   PrescribedWake prescribed = PrescribedWake::Automatic;
+  double prescribed_ct = 0.0;       // CT of the prescribed geometry's constants (Landgrebe's descent, the
+                                    // rigid wake's momentum inflow); 0: the CT of the circulation [-]
   double near_wake_deg = 30.0;      // extent of the full trailed + shed lattice behind the blade [deg]
   int inboard_lines = 4;            // lines carrying the inboard trailed sheet in the far wake [-]
   double far_wake_radii = 10.0;     // straight continuation of the lines beyond `turns`, to this distance
@@ -192,6 +195,15 @@ public:
   /// inputs (sizes, non-finite values, stations outside (root, tip), mu > 0 on one azimuth) and before
   /// allocating a wake larger than memory_limit_mb.
   const WakeInflow& update(const LiftingLine& line, const RotorFlow& flow);
+
+  /// The linear map of the last update's wake, geometry and roll-up held (the peak panel, the groups of
+  /// the inboard lines and the release points of the far lines as they are): lambda_i at every station and
+  /// azimuth of the coupling's grid from the circulation there, lambda = C gamma with both indexed
+  /// (line * azimuths + j) * stations + i. C times the last update's circulation is its lambda_i (to
+  /// round-off: the update leaves out segments below 1e-12 of the peak circulation). For the coupling's
+  /// Newton iterations (CAMRAD II's wake influence coefficients): d lambda_i / d Gamma with the wake frozen.
+  /// Throws cbm::InputError before the first update, and when C would exceed memory_limit_mb.
+  Eigen::MatrixXd lambda_influence() const;
 
   /// The geometry of the last update (empty before the first).
   WakeGeometry geometry() const;
