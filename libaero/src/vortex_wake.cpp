@@ -340,9 +340,7 @@ const WakeInflow& VortexWake::update(const LiftingLine& ll, const RotorFlow& flo
 
   WakeResiduals res;
   wake::Prescription p;
-  const bool hover = flow.mu == 0.0 && flow.lambda_free == 0.0;
-  p.kind = spec_.prescribed == PrescribedWake::Automatic ? (hover ? PrescribedWake::Landgrebe : PrescribedWake::Rigid)
-                                                         : spec_.prescribed;
+  p.kind = spec_.prescribed == PrescribedWake::Automatic ? PrescribedWake::Rigid : spec_.prescribed;
   p.ct = std::max(std::abs(spec_.prescribed_ct > 0.0 ? spec_.prescribed_ct : ct), kMinimumCt);
   p.solidity = rotor_.blades * rotor_.tip_chord_m / (std::numbers::pi * rotor_.radius_m);
   p.twist_deg = rotor_.twist_deg;
@@ -357,6 +355,7 @@ const WakeInflow& VortexWake::update(const LiftingLine& ll, const RotorFlow& flo
     const wake::Relaxation r = wake::relax(w, spec_, p, jobs);
     res.geometry = r.rms;
     res.geometry_max = r.max;
+    res.geometry_all = r.rms_all;
     res.iterations = r.iterations;
     res.converged = r.converged;
     res.history = r.history;

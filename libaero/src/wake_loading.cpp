@@ -63,9 +63,10 @@ void roll_up(const Topology& topo, const std::vector<double>& edge_r, const Eige
     std::vector<double> t(static_cast<std::size_t>(n + 1));
     for (int e = 0; e <= n; ++e) t[static_cast<std::size_t>(e)] = G(e - 1) - G(e);
 
-    // Groups of the inboard edges 0 .. p: group f ends at edge end[f] (-1: empty before the first edge).
+    // Groups of the inboard edges 0 .. p: K fixed bins of the span's edges, cut at the peak, so that the
+    // lines move continuously with the loading (a bin beyond the peak is empty); group f ends at edge end[f].
     std::vector<int> end(static_cast<std::size_t>(K));
-    for (int f = 0; f < K; ++f) end[static_cast<std::size_t>(f)] = (f + 1) * (p + 1) / K - 1;
+    for (int f = 0; f < K; ++f) end[static_cast<std::size_t>(f)] = std::min((f + 1) * (n + 1) / K - 1, p);
     L.ring.assign(static_cast<std::size_t>(K), 0.0);
     L.ring_panel.assign(static_cast<std::size_t>(K), -1);
     for (int f = 0; f < K; ++f) {
@@ -83,8 +84,8 @@ void roll_up(const Topology& topo, const std::vector<double>& edge_r, const Eige
     for (int f = 0; f < K; ++f) {
       const int c = end[static_cast<std::size_t>(f)];
       const int b = f == 0 ? 0 : end[static_cast<std::size_t>(f - 1)] + 1;
-      if (c < b) {  // empty group: a line of no strength where the previous group ends
-        L.weights[static_cast<std::size_t>(f)] = {{std::max(c, 0), 1.0}};
+      if (c < b) {  // empty group (beyond the peak): a line of no strength at the peak's inner edge
+        L.weights[static_cast<std::size_t>(f)] = {{p, 1.0}};
         continue;
       }
       L.weights[static_cast<std::size_t>(f)] = centroid_weights(t, b, c, scale);

@@ -218,8 +218,9 @@ Eigen::MatrixXd station_influence(const Model& w, int jobs);
 
 /// wake_relaxation.cpp: relaxes the free wake in the field of the current loading.
 struct Relaxation {
-  std::vector<double> history;  // RMS change per iteration [R]
-  double rms = 0.0, max = 0.0;  // of the last iteration [R]
+  std::vector<double> history;  // RMS change per iteration of the markers within settle_radius [R]
+  double rms = 0.0, max = 0.0;  // of the last iteration, markers within settle_radius [R]
+  double rms_all = 0.0;         // of the last iteration, every marker [R]
   int iterations = 0;
   bool converged = false;
 };

@@ -20,8 +20,10 @@
 // near the shaft, and the relaxation does not settle.
 //
 // Velocities from the wake older than one revolution and from the continuation are recomputed every
-// far_field_refresh iterations (they change little between iterations); convergence (RMS of |X* - X| below
-// tolerance) counts only on an iteration with all velocities fresh.
+// far_field_refresh iterations (they change little between iterations); convergence (RMS of |X* - X| of
+// the markers within settle_radius of the hub below tolerance: in forward flight the wake behind the rotor
+// keeps rolling up into its edge vortices, as a wing's wake does, and its changes do not reach the blades)
+// counts only on an iteration with all velocities fresh.
 #include <cmath>
 #include <limits>
 
@@ -101,8 +103,9 @@ Relaxation relax(Model& w, const WakeSpec& spec, const Prescription& sheets, int
         b.tip_new.assign(static_cast<std::size_t>(M - J + 1), Vector3d::Zero());
         for (int e = 0; e < ne; ++e) b.near_new[static_cast<std::size_t>(e)] = slice(line, s).near_at(t, 0, e);
       }
-    // A near-wake marker moves with the velocity at the lifting-line edge where it was shed.
+    // A near-wake marker moves with the velocity at the lifting-line edge where it was shed, or is carried.
     auto near_velocity = [&](int line, int s, int m, int e) -> Vector3d {
+      if (spec.near_wake == NearWake::Carried) return carried;
       return w.free_stream + rotate_z(at(line, earlier_slice(t, s, m)).edge_v.col(e), earlier_rotation(t, m));
     };
     for (int m = 1; m <= J; ++m)
@@ -145,10 +148,15 @@ Relaxation relax(Model& w, const WakeSpec& spec, const Prescription& sheets, int
           b.tip_new[static_cast<std::size_t>(m - J)] = x0 + quarter * v;
         }
 
-    // Change, relaxation, the carried inboard lines, continuation.
-    double sum2 = 0.0, worst = 0.0;
-    long long count = 0;
+    // Change (of the markers near the rotor, and of all), relaxation, the carried lines, continuation.
+    double sum2 = 0.0, worst = 0.0, sum2_all = 0.0;
+    long long count = 0, count_all = 0;
     const double a = spec.relaxation;
+    auto account = [&](const Vector3d& x, const Vector3d& d) {
+      sum2_all += d.squaredNorm(), ++count_all;
+      if (x.norm() > spec.settle_radius) return;
+      sum2 += d.squaredNorm(), worst = std::max(worst, d.norm()), ++count;
+    };
     for (int line = 0; line < L; ++line)
       for (int s = 0; s < P; ++s) {
         LineBuffers& b = at(line, s);
@@ -157,13 +165,13 @@ Relaxation relax(Model& w, const WakeSpec& spec, const Prescription& sheets, int
           for (int e = 0; e < ne; ++e) {
             Vector3d& x = sl.near_at(t, m, e);
             const Vector3d d = b.near_new[static_cast<std::size_t>(m * ne + e)] - x;
-            sum2 += d.squaredNorm(), worst = std::max(worst, d.norm()), ++count;
+            account(x, d);
             x += a * d;
           }
         for (int m = J + 1; m <= M; ++m) {
           Vector3d& x = sl.far_at(t, m, K);
           const Vector3d d = b.tip_new[static_cast<std::size_t>(m - J)] - x;
-          sum2 += d.squaredNorm(), worst = std::max(worst, d.norm()), ++count;
+          account(x, d);
           x += a * d;
         }
       }
@@ -173,6 +181,7 @@ Relaxation relax(Model& w, const WakeSpec& spec, const Prescription& sheets, int
     const double rms = std::sqrt(sum2 / static_cast<double>(std::max<long long>(count, 1)));
     out.history.push_back(rms);
     out.rms = rms, out.max = worst, out.iterations = it + 1;
+    out.rms_all = std::sqrt(sum2_all / static_cast<double>(std::max<long long>(count_all, 1)));
     if (!std::isfinite(rms)) break;
     last = rms;
     if (refresh && rms < spec.tolerance) {

@@ -26,6 +26,8 @@ void fail(const std::string& source, const std::string& key, const std::string& 
 
 }  // namespace
 
+const char* to_string(NearWake n) { return n == NearWake::Carried ? "carried" : "edge"; }
+
 const char* to_string(PrescribedWake p) {
   switch (p) {
     case PrescribedWake::Automatic: return "automatic";
@@ -72,6 +74,8 @@ void validate(const WakeSpec& s, double chord_over_radius, int blades, const std
     fail(source, "relaxation", fmt::format("must be in (0, 1], got {}", s.relaxation));
   if (!std::isfinite(s.tolerance) || s.tolerance <= 0.0)
     fail(source, "tolerance", fmt::format("must be positive, got {}", s.tolerance));
+  if (!std::isfinite(s.settle_radius) || s.settle_radius <= 0.0)
+    fail(source, "settle_radius", fmt::format("must be positive, got {}", s.settle_radius));
   if (s.far_field_refresh < 1)
     fail(source, "far_field_refresh", fmt::format("must be at least 1, got {}", s.far_field_refresh));
   if (!std::isfinite(s.memory_limit_mb) || s.memory_limit_mb <= 0.0)

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -104,9 +105,9 @@ inline std::vector<double> circulation(const HoverRotor& h, const std::vector<do
 /// The hover solution of the rotor with the wake. Outer loop: the wake's update for the circulation
 /// (prescribed geometry, or relaxation of the free wake), then with that wake frozen a Newton iteration of
 /// circulation and inflow on the wake's influence map (lambda = lambda_wake + C (Gamma - Gamma_wake), the
-/// station's d Gamma / d lambda by a difference); until the circulation changes by less than `tolerance`
-/// of its peak between wake updates and the wake's update has converged.
-inline HoverResult solve_hover(const HoverRotor& h, VortexWake& wake, int max_outer = 60, double tolerance = 1e-6) {
+/// station's d Gamma / d lambda by a difference), half of whose change is taken; until the circulation
+/// changes by less than `tolerance` of its peak between wake updates and the wake's update has converged.
+inline HoverResult solve_hover(const HoverRotor& h, VortexWake& wake, int max_outer = 200, double tolerance = 1e-5) {
   HoverResult res;
   res.r = tip_clustered_stations(h.root, h.stations);
   const int n = h.stations;
@@ -134,6 +135,8 @@ inline HoverResult solve_hover(const HoverRotor& h, VortexWake& wake, int max_ou
   constexpr double kStep = 1e-7;        // difference step of d Gamma / d lambda [-]
   constexpr int kNewton = 30;           // Newton iterations per frozen wake
   constexpr double kNewtonTol = 1e-13;  // Newton step / peak circulation at convergence [-]
+  constexpr double kMinDamping = 1.0 / 64;  // least fraction of the frozen-wake Newton step taken [-]
+  double damping = 0.5, last_change = std::numeric_limits<double>::infinity();
   for (int it = 0; it < max_outer; ++it) {
     for (int i = 0; i < n; ++i) ll.gamma[0](0, i) = res.gamma[static_cast<std::size_t>(i)];
     const WakeInflow& in = wake.update(ll, RotorFlow{});
@@ -157,6 +160,13 @@ inline HoverResult solve_hover(const HoverRotor& h, VortexWake& wake, int max_ou
       g += step;
       if (step.cwiseAbs().maxCoeff() < kNewtonTol * g.cwiseAbs().maxCoeff()) break;
     }
+    // Part of the Newton step between wake updates: the tip vortex's release point moves with the loading
+    // near the tip, and with it the blade-vortex passage the next update brings (a two-cycle undamped);
+    // the fraction halves whenever the change grows.
+    const double proposed = (g - g0).cwiseAbs().maxCoeff();
+    if (proposed > last_change) damping = std::max(kMinDamping, 0.5 * damping);
+    last_change = proposed;
+    g = g0 + damping * (g - g0);
     const double change = (g - g0).cwiseAbs().maxCoeff(), peak = g.cwiseAbs().maxCoeff();
     for (int i = 0; i < n; ++i) res.gamma[static_cast<std::size_t>(i)] = g(i);
     const Eigen::VectorXd lam = l0 + C * (g - g0);

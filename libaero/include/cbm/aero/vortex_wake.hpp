@@ -64,11 +64,20 @@ namespace cbm::aero {
 
 /// Geometry of the prescribed wake (and the start of the free wake).
 enum class PrescribedWake {
-  Automatic,  // Landgrebe in hover (mu = 0, lambda_free = 0), rigid skewed helix otherwise
+  Automatic,  // Rigid (see docs/vortex_wake.md: Landgrebe's geometry with this lifting line under-predicts
+              // the induced power of the UH-60A-like rotor, kappa 0.74)
   Landgrebe,  // Landgrebe (1972) tip-vortex contraction and descent; hover only
   Rigid,      // helix carried by the free stream and the momentum (Glauert) inflow, no contraction
 };
 const char* to_string(PrescribedWake p);
+
+/// How the free wake moves its near wake (the ages up to near_wake_deg).
+enum class NearWake {
+  Carried,  // with the free stream and the momentum inflow, as the inboard lines (robust: a blade-vortex
+            // passage at the lifting line does not shake the tip vortex's release)
+  Edge,     // with the induced velocity at the lifting-line edge where each marker was shed
+};
+const char* to_string(NearWake n);
 
 /// The `inflow` block of `model: vortex_wake` (first four keys) and the solver settings.
 struct WakeSpec {
@@ -79,6 +88,7 @@ struct WakeSpec {
 
   // Solver settings (documented defaults; not rotor-file keys).
   PrescribedWake prescribed = PrescribedWake::Automatic;
+  NearWake near_wake = NearWake::Carried;  // free wake: how the near wake moves
   double prescribed_ct = 0.0;       // CT of the prescribed geometry's constants (Landgrebe's descent, the
                                     // rigid wake's momentum inflow); 0: the CT of the circulation [-]
   double near_wake_deg = 30.0;      // extent of the full trailed + shed lattice behind the blade [deg]
@@ -90,7 +100,8 @@ struct WakeSpec {
   double growth_coefficient = 2e-4; // a1 of the core growth delta = 1 + a1 Gamma_v / nu [-]
   int max_iterations = 100;         // relaxation iterations per update (free wake) [-]
   double relaxation = 0.5;          // fraction of the computed geometry change applied per iteration [-]
-  double tolerance = 1e-4;          // RMS marker change at convergence [R]
+  double tolerance = 1e-3;          // RMS change at convergence of the markers within settle_radius [R]
+  double settle_radius = 1.5;       // markers farther from the hub do not count in the residual [R]
   int far_field_refresh = 3;        // velocities from wake older than one revolution are recomputed every
                                     // this many iterations (and always on the last) [-]
   double memory_limit_mb = 4096.0;  // a wake needing more is refused before it is allocated [MB]
@@ -130,12 +141,13 @@ struct LiftingLine {
 
 /// How the wake changed in one update.
 struct WakeResiduals {
-  double geometry = 0.0;     // RMS marker change of the last relaxation iteration [R] (0: prescribed)
-  double geometry_max = 0.0; // largest marker change of that iteration [R]
+  double geometry = 0.0;     // RMS change of the markers within settle_radius, last relaxation iteration [R]
+  double geometry_max = 0.0; // largest change of those markers in that iteration [R]
+  double geometry_all = 0.0; // RMS change of every marker in that iteration [R]
   double induced = 0.0;      // largest change of lambda_i at the lifting line since the last update [-]
   int iterations = 0;        // relaxation iterations of this update
   bool converged = true;     // the free wake met `tolerance` (always true for a prescribed wake)
-  std::vector<double> history;  // RMS marker change per relaxation iteration of this update [R]
+  std::vector<double> history;  // `geometry` of every relaxation iteration of this update [R]
 };
 
 /// The induced velocity at the lifting line, on the coupling's grid.
