@@ -61,3 +61,9 @@ if(CBM_WITH_CBM AND CBM_WITH_DYN)
   add_dependencies(bench_aero_uh60a cbm)
   add_dependencies(benchmarks bench_aero_uh60a)
 endif()
+
+# Vortex wake (issue 18): time and memory against wake size, UH-60A-like hover and forward flight.
+add_executable(bench_wake bench_wake.cpp)
+target_link_libraries(bench_wake PRIVATE cbm::aero cbm_warnings)
+target_include_directories(bench_wake PRIVATE ${CMAKE_SOURCE_DIR}/tests/aero)  # the tests' minimal lifting line
+add_dependencies(benchmarks bench_wake)

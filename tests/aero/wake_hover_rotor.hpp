@@ -107,7 +107,7 @@ inline std::vector<double> circulation(const HoverRotor& h, const std::vector<do
 /// circulation and inflow on the wake's influence map (lambda = lambda_wake + C (Gamma - Gamma_wake), the
 /// station's d Gamma / d lambda by a difference), half of whose change is taken; until the circulation
 /// changes by less than `tolerance` of its peak between wake updates and the wake's update has converged.
-inline HoverResult solve_hover(const HoverRotor& h, VortexWake& wake, int max_outer = 200, double tolerance = 1e-5) {
+inline HoverResult solve_hover(const HoverRotor& h, VortexWake& wake, int max_outer = 200, double tolerance = 1e-4) {
   HoverResult res;
   res.r = tip_clustered_stations(h.root, h.stations);
   const int n = h.stations;
