@@ -123,7 +123,7 @@ void scaling_row(const char* what, WakeSpec spec, int blades, int stations, bool
 }  // namespace
 
 /// The pictures of docs/vortex_wake.md: the UH-60A-like hover (free wake with the lifting line) and forward
-/// flight at mu 0.15 (free wake, the smooth loading).
+/// flight at mu 0.15 (prescribed and free wake, the smooth loading).
 void pictures(const std::string& dir) {
   {
     const test::HoverRotor h = uh60a(9.0, 40);
@@ -135,16 +135,19 @@ void pictures(const std::string& dir) {
     write_wake_svg(g, dir + "/vortex_wake_hover.svg",
                    "UH-60A-like hover, free wake, 9 deg at 0.75 R, CT " + std::to_string(r.ct).substr(0, 7));
   }
-  {
+  for (const bool free : {false, true}) {
     WakeSpec spec;
+    spec.free = free;
     spec.max_iterations = 40;
     VortexWake wake(spec, rotor(4));
     wake.update(loading(40, 32, 4), RotorFlow{0.15, 0.01});
     const WakeGeometry g = wake.geometry();
-    cbm::write_text_file(dir + "/vortex_wake_flight.json", wake_json(g));
-    write_wake_svg(g, dir + "/vortex_wake_flight.svg", "UH-60A-like forward flight, mu 0.15, free wake");
+    const std::string name = dir + (free ? "/vortex_wake_flight_free" : "/vortex_wake_flight");
+    cbm::write_text_file(name + ".json", wake_json(g));
+    write_wake_svg(g, name + ".svg",
+                   std::string("UH-60A-like forward flight, mu 0.15, ") + (free ? "free wake" : "prescribed (rigid) wake"));
   }
-  std::printf("wrote %s/vortex_wake_{hover,flight}.{json,svg}\n", dir.c_str());
+  std::printf("wrote %s/vortex_wake_{hover,flight,flight_free}.{json,svg}\n", dir.c_str());
 }
 
 int main(int argc, char** argv) {

@@ -479,6 +479,7 @@ WakeGeometry VortexWake::geometry() const {
   const wake::Slice& s0 = w.slices[0][0];
   const Vector3d x = s0.far_at(t, std::max(t.near, std::min(t.steps, t.ages)), t.tip_line());
   g.contraction = std::hypot(x.x(), x.y());
+  g.mu = w.free_stream.x();
   return g;
 }
 

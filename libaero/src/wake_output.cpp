@@ -56,7 +56,8 @@ std::string wake_json(const WakeGeometry& g, int indent) {
   j["free"] = g.free;
   j["turns"] = g.turns;
   j["azimuth_step_deg"] = g.azimuth_step_deg;
-  j["contraction_r_over_R"] = g.contraction;
+  j["mu"] = g.mu;
+  if (g.mu == 0.0) j["contraction_r_over_R"] = g.contraction;  // hover only: in forward flight no radius
   j["tip_vortex_circulation_m2_s"] = g.tip_strength * g.tip_speed_m_s * R;
   j["converged"] = g.residuals.converged;
   j["geometry_residual_R"] = g.residuals.geometry;
@@ -67,15 +68,15 @@ std::string wake_json(const WakeGeometry& g, int indent) {
 }
 
 void write_wake_svg(const WakeGeometry& g, const std::filesystem::path& file, const std::string& title) {
-  const double W = 1100, H = 560;
+  const double W = 1100, H = 600;
   plot::Svg svg(W, H);
   svg.text(W / 2, 24, title.empty() ? "Vortex wake" : title, plot::TextStyle{.size = 15, .anchor = "middle", .bold = true});
-  // Extents over every line (continuation included in the side view only up to 2 R below the rotor).
+  // Extents over the computed tip vortices (the continuation is drawn in the side view, clipped to them).
   double xmin = -1.1, xmax = 1.1, ymin = -1.1, ymax = 1.1, zmin = -0.2, zmax = 0.1;
   auto visit = [&](const WakeLine& l) {
     for (std::size_t i = 0; i < l.points.size(); ++i) {
       const Vector3d& p = l.points[i];
-      if (p.norm() > 4.0) continue;  // far continuation: off the picture
+      if (l.extension[i] || p.norm() > 4.0) continue;
       xmin = std::min(xmin, p.x()), xmax = std::max(xmax, p.x());
       ymin = std::min(ymin, p.y()), ymax = std::max(ymax, p.y());
       zmin = std::min(zmin, p.z()), zmax = std::max(zmax, p.z());
@@ -94,18 +95,23 @@ void write_wake_svg(const WakeGeometry& g, const std::filesystem::path& file, co
   svg.axes(sideview, "x / R (downstream)", "z / R (up the shaft)");
   svg.text(sideview.x0 + sideview.w / 2, sideview.y0 - 8, "side view", plot::TextStyle{.size = 12, .anchor = "middle"});
 
+  // The computed part of a line (with_ext false) or its continuation from the last computed point (true, side
+  // view only: in the top view it would hide the computed turns).
   auto draw = [&](const WakeLine& l, const std::string& colour, double width, bool with_ext, const std::string& dash) {
     std::vector<std::pair<double, double>> a, b;
     for (std::size_t i = 0; i < l.points.size(); ++i) {
-      if (l.extension[i] && !with_ext) break;
+      const bool ext = l.extension[i] || (i + 1 < l.points.size() && l.extension[i + 1]);
+      if (with_ext ? !ext : l.extension[i]) continue;
       const Vector3d& p = l.points[i];
       if (p.norm() > 4.0) break;
-      a.emplace_back(top.px(p.y()), top.py(-p.x()));
+      if (!with_ext) a.emplace_back(top.px(p.y()), top.py(-p.x()));
       b.emplace_back(sideview.px(p.x()), sideview.py(p.z()));
     }
-    svg.clip_begin(top);
-    svg.polyline(a, colour, width, dash);
-    svg.clip_end();
+    if (!a.empty()) {
+      svg.clip_begin(top);
+      svg.polyline(a, colour, width, dash);
+      svg.clip_end();
+    }
     svg.clip_begin(sideview);
     svg.polyline(b, colour, width, dash);
     svg.clip_end();
@@ -127,14 +133,16 @@ void write_wake_svg(const WakeGeometry& g, const std::filesystem::path& file, co
     if (!ll.empty())
       svg.line(top.px(ll.front().y()), top.py(-ll.front().x()), top.px(ll.back().y()), top.py(-ll.back().x()), "#000", 3.0);
   }
+  const std::string where =
+      g.mu == 0.0 ? fmt::format("tip vortex 1 rev old at r/R = {:.3f}", g.contraction) : fmt::format("mu {:.3g}", g.mu);
   const std::string note =
-      fmt::format("{} wake, {} turns, {} deg steps; tip vortex 1 rev old at r/R = {:.3f}; core {:.4f} R at the blade{}",
-                  g.free ? "free" : "prescribed", g.turns, g.azimuth_step_deg, g.contraction, g.core_radius,
-                  g.free ? fmt::format("; {} iterations, residual {:.1e} R{}", g.residuals.iterations,
+      fmt::format("{} wake, {} turns, {} deg steps; {}; core {:.4f} R at the blade{}", g.free ? "free" : "prescribed",
+                  g.turns, g.azimuth_step_deg, where, g.core_radius,
+                  g.free ? fmt::format("; last update {} iterations, residual {:.1e} R{}", g.residuals.iterations,
                                        g.residuals.geometry, g.residuals.converged ? "" : " (NOT converged)")
                          : "");
   svg.text(W / 2, H - 14, note, plot::TextStyle{.size = 12, .anchor = "middle"});
-  svg.text(W / 2, H - 32, "solid: computed tip vortices (one colour per blade); dashed: continuation; dotted: inboard lines",
+  svg.text(W / 2, H - 32, "solid: computed tip vortices (one colour per blade); dashed: continuation (side view); dotted: inboard lines",
            plot::TextStyle{.size = 11, .anchor = "middle", .colour = "#555"});
   write_text_file(file, svg.str());
 }

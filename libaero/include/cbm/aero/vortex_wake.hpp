@@ -183,7 +183,8 @@ struct WakeGeometry {
   std::vector<WakeLine> tip;       // per blade: near-wake tip edge then the rolled-up tip vortex
   std::vector<std::vector<WakeLine>> inboard;  // per blade: the inboard far-wake lines
   std::vector<std::vector<Vector3d>> lifting_line;  // per blade: the lifting-line edges
-  double contraction = 0.0;        // radius of the tip vortex one revolution behind its blade [R]
+  double contraction = 0.0;        // radius of the tip vortex one revolution behind its blade [R] (hover)
+  double mu = 0.0;                 // advance ratio of the last update [-]
   double tip_strength = 0.0;       // mean tip-vortex circulation [Omega R^2]
   bool free = true;
   int turns = 0;
