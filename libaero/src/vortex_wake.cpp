@@ -337,6 +337,7 @@ const WakeInflow& VortexWake::update(const LiftingLine& ll, const RotorFlow& flo
   w.bound_core = std::max(growth.initial, kBoundCoreChords * rotor_.tip_chord_m / rotor_.radius_m);
   w.near_convection_core = kNearConvectionCoreChords * rotor_.tip_chord_m / rotor_.radius_m;
   w.lifting_line_core = kLiftingLineCoreChords * rotor_.tip_chord_m / rotor_.radius_m;
+  w.convection_overlap = spec_.convection_core_segments;
 
   WakeResiduals res;
   wake::Prescription p;

@@ -92,6 +92,7 @@ struct Model {
   double bound_core = 0.0;                    // core of the bound vortices [R]
   double near_convection_core = 0.0;          // least core of the near-wake lattice moving the wake [R]
   double lifting_line_core = 0.0;             // least core the lifting-line points see [R]
+  double convection_overlap = 0.0;            // least core of a convection segment over its length [-]
   bool has_geometry = false;
 
   double core_at_half(int twice_age) const;
@@ -179,7 +180,8 @@ struct SegmentSet {
 /// What a segment set is for.
 enum class SegmentUse {
   Loading,     // the current circulation (negligible segments left out): induced velocity at the lifting line
-  Convection,  // the same with the near-wake lattice's cores at least half its panels' width and half the
+  Convection,  // the same with cores of at least convection_overlap of each segment's length (not the bound
+               // vortices), the near-wake lattice's cores at least half its panels' width and half the
                // chord, and the inboard sheet lumped into one line at its centroid with a core of half its
                // span: the velocity that moves the tip vortices (thin lines a chord or less apart would wind
                // round one another within a step; a few sheet lines next to the tip vortex pair up with it)

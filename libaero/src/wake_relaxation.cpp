@@ -19,6 +19,19 @@
 // left free, a few lines standing for a diffuse sheet pair up with the tip vortex or wind round one another
 // near the shaft, and the relaxation does not settle.
 //
+// Core overlap. In the velocity that moves the markers every wake segment has a core of at least
+// convection_core_segments (0.5) of its own length: a vortex method converges only when its elements'
+// cores overlap (Beale & Majda, "High order accurate vortex methods with explicit velocity kernels",
+// J. Comput. Phys. 58, 1985; for filaments of straight segments Knio & Ghoniem, J. Comput. Phys. 86,
+// 1990). With thin cores (0.1 c on segments of 0.17 R at 10 deg) the lines crossing near one another in
+// forward flight (the front of the wake under the rear blades, the rolling-up edges) saw-tooth from marker
+// to marker and the relaxation kept a limit cycle of 5e-3 to 3e-2 R at mu 0.15 to 0.3 whatever the
+// relaxation factor, turns or step (and so did a time-marching predictor-corrector); with the overlap it
+// settles in 20 to 30 iterations (tests/aero/test_wake_flight.cpp). The loads still see the physical
+// cores. In hover the overlap brings the induced power factor of an ideally twisted rotor
+// to within 1 % of Prandtl's (2 % below without; tests/aero/test_wake_hover.cpp) and leaves the
+// contraction as it was.
+//
 // Velocities from the wake older than one revolution and from the continuation are recomputed every
 // far_field_refresh iterations (they change little between iterations); convergence (RMS of |X* - X| of
 // the markers within settle_radius of the hub below tolerance: in forward flight the wake behind the rotor

@@ -52,6 +52,9 @@ struct Emitter {
     return g;
   }
   void add(const Vector3d& a, const Vector3d& b, StrengthTerms terms, double rc, bool always = false) const {
+    // The velocity that moves the markers: cores overlapping along the line (the bound vortices, `always`,
+    // keep the lifting line's).
+    if (convection && !always) rc = std::max(rc, w->convection_overlap * (b - a).norm());
     if (terms[0].index >= 0 && terms[0].index == terms[1].index) {  // e.g. the shed vorticity of a steady wake
       terms[0].coef += terms[1].coef;
       terms[1] = StrengthTerm{};

@@ -13,6 +13,9 @@ namespace {
 
 // A step counts as dividing 360 deg / N when the quotient is an integer to this tolerance [-].
 constexpr double kDivides = 1e-9;
+// Larger cores than two segments smear the velocity moving the markers over more than a turn's spacing
+// in hover (the contraction is lost) [-].
+constexpr double kMaxConvectionCoreSegments = 2.0;
 
 // Bytes per marker: position, trial position, two velocity parts (recent, old wake) and the marker
 // matrix of the relaxation, 3 doubles each (bench/bench_wake.cpp compares the estimate with the peak).
@@ -76,6 +79,10 @@ void validate(const WakeSpec& s, double chord_over_radius, int blades, const std
     fail(source, "tolerance", fmt::format("must be positive, got {}", s.tolerance));
   if (!std::isfinite(s.settle_radius) || s.settle_radius <= 0.0)
     fail(source, "settle_radius", fmt::format("must be positive, got {}", s.settle_radius));
+  if (!std::isfinite(s.convection_core_segments) || s.convection_core_segments < 0.0 ||
+      s.convection_core_segments > kMaxConvectionCoreSegments)
+    fail(source, "convection_core_segments",
+         fmt::format("must be in [0, {}], got {}", kMaxConvectionCoreSegments, s.convection_core_segments));
   if (s.far_field_refresh < 1)
     fail(source, "far_field_refresh", fmt::format("must be at least 1, got {}", s.far_field_refresh));
   if (!std::isfinite(s.memory_limit_mb) || s.memory_limit_mb <= 0.0)

@@ -135,11 +135,42 @@ TEST(WakeFlight, HighAdvanceRatioInflowAgainstLinearModels) {
                 mu, free ? "free " : "rigid", in.ct, f.l0, pp.l0, f.kx, kx_drees, pp.kx, f.ky, pp.ky,
                 in.residuals.iterations, in.residuals.geometry);
     EXPECT_NEAR(in.ct / kCt, 1.0, kCtOfLoading);
+    if (free) EXPECT_TRUE(in.residuals.converged);
     EXPECT_NEAR(f.l0 / pp.l0, 1.0, kMean);
     EXPECT_GT(f.kx, (1 - kBand) * kx_drees);
     EXPECT_LT(f.kx, (1 + kBand) * pp.kx);
     EXPECT_NEAR(f.ky / pp.ky, 1.0, kLateral);
   }
+}
+
+// The free wake at low advance ratio (mu 0.15, the shaft nearly level: lambda_free 0.005, as the UH-60A's
+// C8513-like flight of docs/aeroelastic.md), where the front of the wake passes under the rear blades and
+// its lateral edges roll up: it settles (the markers moved with overlapping cores, WakeSpec::
+// convection_core_segments), and the inflow at the blades converges with the tolerance: a tighter one
+// changes it by a small part of the mean.
+constexpr int kLowMuIterations = 60;      // relaxation iterations allowed [-]
+constexpr double kTighter = 0.3;          // the tighter tolerance over the default [-]
+constexpr double kInflowSettled = 0.05;   // RMS inflow change over the mean inflow [-]
+
+TEST(WakeFlight, FreeWakeSettlesAtLowAdvanceRatio) {
+  const LiftingLine ll = sine_loading(kAzimuths);
+  Eigen::MatrixXd lambda[2];
+  for (int k = 0; k < 2; ++k) {
+    WakeSpec spec;
+    spec.max_iterations = kLowMuIterations;
+    if (k == 1) spec.tolerance *= kTighter;
+    VortexWake wake(spec, uh60a_rotor());
+    const WakeInflow& in = wake.update(ll, RotorFlow{0.15, 0.005});
+    std::printf("mu 0.15 free wake, tolerance %.1e R: %d iterations, residual %.1e R, converged %d, mean lambda_i %.5f\n",
+                spec.tolerance, in.residuals.iterations, in.residuals.geometry, in.residuals.converged,
+                in.lambda_i[0].mean());
+    EXPECT_TRUE(in.residuals.converged);
+    lambda[k] = in.lambda_i[0];
+  }
+  const double rms = std::sqrt((lambda[1] - lambda[0]).squaredNorm() / static_cast<double>(lambda[0].size()));
+  std::printf("  inflow change with the tighter tolerance: RMS %.2e (%.1f %% of the mean)\n", rms,
+              100 * rms / lambda[0].mean());
+  EXPECT_LT(rms, kInflowSettled * lambda[0].mean());
 }
 
 // Identical blades: blade k's inflow at azimuth j is blade 0's at j + k n / N; the same wake solved as

@@ -132,11 +132,38 @@ TEST(WakeHover, InducedVelocityConvergesOverTurns) {
   EXPECT_LT(continued, kContinuation);
 }
 
+/// Blade-element momentum theory with Prandtl's tip loss on the hover rotor's stations: CT and the
+/// induced power coefficient sum lambda dCT (annulus momentum 4 F lambda^2 r dr = dCT, bisection).
+struct Bemt {
+  double ct = 0.0, cp_induced = 0.0;
+};
+Bemt bemt_prandtl(const test::HoverRotor& h, const std::vector<double>& r, const std::vector<double>& dr) {
+  const double OR = h.tip_speed(), T = h.density * kPi * h.radius * h.radius * OR * OR;
+  Bemt out;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    double lo = 0.0, hi = 0.3, dct = 0.0, lam = 0.0;
+    for (int it = 0; it < 80; ++it) {
+      lam = 0.5 * (lo + hi);
+      const StationLoads l = test::hover_loads(h, {r[i]}, {lam})[0];
+      dct = h.blades * l.force.z() * dr[i] * h.radius / T;
+      const double F = 2 / kPi * std::acos(std::exp(-0.5 * h.blades * (1 - r[i]) / (r[i] * std::atan2(lam, r[i]))));
+      (4 * F * lam * lam * r[i] * dr[i] > dct ? hi : lo) = lam;
+    }
+    out.ct += dct;
+    out.cp_induced += lam * dct;
+  }
+  return out;
+}
+
 // Ideal twist (theta = theta_t / r) with a linear airfoil, the lifting line iterated with the free wake:
-// the thrust-weighted inflow against momentum theory. (With the rigid wake the previous blade's tip vortex
-// passes right under the release radius of the next, and the coupled iteration keeps a two-cycle there;
-// the free wake contracts inboard of it.)
-constexpr double kIdealTwistMomentum = 0.03;  // within a few per cent: the tip loss of six blades [-]
+// the thrust-weighted inflow (the induced power factor kappa) against momentum theory with tip loss, i.e.
+// blade-element momentum theory with Prandtl's factor on the same stations (kappa 1.026 for six blades;
+// the rigid wake of uniform circulation gives 1.027, RigidWakeTendsToMomentumTheory). (With the rigid wake
+// the previous blade's tip vortex passes right under the release radius of the next, and the coupled
+// iteration keeps a two-cycle there; the free wake contracts inboard of it.)
+constexpr double kIdealTwistMomentum = 0.05;    // kappa against 1 (ideal momentum theory) [-]
+constexpr double kIdealTwistAgainstBemt = 0.02; // kappa against BEMT-Prandtl's: the contraction, the discrete
+                                                // blades against the annulus average of Prandtl's factor [-]
 
 TEST(WakeHover, IdealTwistLiftingLineTendsToMomentumTheory) {
   for (bool free : {true}) {
@@ -156,10 +183,14 @@ TEST(WakeHover, IdealTwistLiftingLineTendsToMomentumTheory) {
     VortexWake wake(spec, test::wake_rotor(h));
     const test::HoverResult r = test::solve_hover(h, wake);
     const double mean = r.cp_induced / r.ct / std::sqrt(r.ct / 2);
-    std::printf("%s wake: CT %.5f, thrust-weighted lambda / sqrt(CT/2) = %.4f, %d outer iterations, converged %d\n",
-                free ? "free " : "rigid", r.ct, mean, r.iterations, r.converged);
+    const Bemt b = bemt_prandtl(h, r.r, r.dr);
+    const double kappa_bemt = b.cp_induced / b.ct / std::sqrt(b.ct / 2);
+    std::printf("%s wake: CT %.5f, thrust-weighted lambda / sqrt(CT/2) = %.4f (BEMT-Prandtl CT %.5f, %.4f), %d outer "
+                "iterations, converged %d\n",
+                free ? "free " : "rigid", r.ct, mean, b.ct, kappa_bemt, r.iterations, r.converged);
     EXPECT_TRUE(r.converged);
     EXPECT_NEAR(mean, 1.0, kIdealTwistMomentum);
+    EXPECT_NEAR(mean / kappa_bemt, 1.0, kIdealTwistAgainstBemt);
   }
 }
 
@@ -221,23 +252,6 @@ TEST(WakeHover, FreeWakeContractsLikeLandgrebe) {
 constexpr double kCtMeasured8 = 0.00459;
 constexpr double kWakeAgainstBemt = 0.10;
 
-double bemt_prandtl_ct(const test::HoverRotor& h, const std::vector<double>& r, const std::vector<double>& dr) {
-  const double OR = h.tip_speed(), T = h.density * kPi * h.radius * h.radius * OR * OR;
-  double ct = 0.0;
-  for (std::size_t i = 0; i < r.size(); ++i) {
-    double lo = 0.0, hi = 0.3, dct = 0.0;
-    for (int it = 0; it < 80; ++it) {  // bisection of momentum = blade element in the annulus
-      const double lam = 0.5 * (lo + hi);
-      const StationLoads l = test::hover_loads(h, {r[i]}, {lam})[0];
-      dct = h.blades * l.force.z() * dr[i] * h.radius / T;
-      const double F = 2 / kPi * std::acos(std::exp(-0.5 * h.blades * (1 - r[i]) / (r[i] * std::atan2(lam, r[i]))));
-      (4 * F * lam * lam * r[i] * dr[i] > dct ? hi : lo) = lam;
-    }
-    ct += dct;
-  }
-  return ct;
-}
-
 TEST(WakeHover, CaradonnaTungAgainstMeasuredAndMomentum) {
   test::HoverRotor h;
   h.blades = 2;
@@ -255,7 +269,7 @@ TEST(WakeHover, CaradonnaTungAgainstMeasuredAndMomentum) {
     spec.free = free;
     VortexWake wake(spec, test::wake_rotor(h));
     const test::HoverResult r = test::solve_hover(h, wake);
-    const double bemt = bemt_prandtl_ct(h, r.r, r.dr);
+    const double bemt = bemt_prandtl(h, r.r, r.dr).ct;
     std::printf("Caradonna-Tung 8 deg, %s wake: CT %.5f, measured %.5f (%+.1f %%), BEMT-Prandtl %.5f (%+.1f %%), "
                 "converged %d\n",
                 free ? "free " : "rigid", r.ct, kCtMeasured8, 100 * (r.ct / kCtMeasured8 - 1), bemt,

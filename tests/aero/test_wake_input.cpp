@@ -35,6 +35,7 @@ TEST(WakeInput, SpecErrorsNameTheKey) {
       {"no inboard line", [](WakeSpec& s) { s.inboard_lines = 0; }, "inflow.inboard_lines"},
       {"negative continuation", [](WakeSpec& s) { s.far_wake_radii = -1.0; }, "inflow.far_wake_radii"},
       {"relaxation above 1", [](WakeSpec& s) { s.relaxation = 1.5; }, "inflow.relaxation"},
+      {"negative core overlap", [](WakeSpec& s) { s.convection_core_segments = -0.1; }, "inflow.convection_core_segments"},
       {"zero tolerance", [](WakeSpec& s) { s.tolerance = 0.0; }, "inflow.tolerance"},
       {"no iteration", [](WakeSpec& s) { s.max_iterations = 0; }, "inflow.max_iterations"},
       {"negative prescribed CT", [](WakeSpec& s) { s.prescribed_ct = -0.01; }, "inflow.prescribed_ct"},

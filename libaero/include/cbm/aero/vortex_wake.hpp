@@ -100,6 +100,9 @@ struct WakeSpec {
   double growth_coefficient = 2e-4; // a1 of the core growth delta = 1 + a1 Gamma_v / nu [-]
   int max_iterations = 100;         // relaxation iterations per update (free wake) [-]
   double relaxation = 0.5;          // fraction of the computed geometry change applied per iteration [-]
+  double convection_core_segments = 0.5;  // free wake: every wake segment that moves the markers has a core
+                                    // of at least this fraction of its length (core overlap; without it
+                                    // the forward-flight wake keeps a limit cycle, docs/vortex_wake.md) [-]
   double tolerance = 1e-3;          // RMS change at convergence of the markers within settle_radius [R]
   double settle_radius = 1.5;       // markers farther from the hub do not count in the residual [R]
   int far_field_refresh = 3;        // velocities from wake older than one revolution are recomputed every
