@@ -24,9 +24,10 @@
 //    width of the sheet they stand for.
 //  - Prescribed geometry: Landgrebe's contraction and descent in hover, a rigid skewed helix moving with
 //    the free stream and the momentum inflow otherwise. Free geometry: relaxation of the periodic wake,
-//    the far-wake markers moved by the local velocity (free stream + induced) along their trajectories
-//    (trapezoidal rule), the near wake moved by the induced velocity at the lifting line where it was
-//    shed.
+//    the tip vortices moved by the local velocity (free stream + induced, the segments' cores overlapping)
+//    along their trajectories (Bagai & Leishman's five-point scheme); the near wake and the inboard lines
+//    carried with the free stream and the momentum inflow (NearWake; the inboard lines contracting with
+//    the tip vortex in hover).
 //
 // Azimuth grids. The wake lives on its own uniform grid of step azimuth_step_deg in both time (the
 // azimuth psi_s = s step of blade 0) and wake age (zeta_m = m step), so that a marker of age m at time s is

@@ -4,8 +4,8 @@
 //
 // wake.json (hub frame, metres): {"blades": [{"points": [[x, y, z], ...], "age_deg": [...],
 // "core_radius_m": [...], "continuation_from": index, "inboard": [{"points": ...}, ...], "lifting_line":
-// [[x, y, z], ...]}], "core_radius_m": core at the blade, "free", "turns", "azimuth_step_deg",
-// "contraction_r_over_R", "tip_vortex_circulation_m2_s", "converged", "geometry_residual_R",
+// [[x, y, z], ...]}], "core_radius_m": core at the blade, "free", "turns", "azimuth_step_deg", "mu",
+// "contraction_r_over_R" (hover only), "tip_vortex_circulation_m2_s", "converged", "geometry_residual_R",
 // "induced_residual", "iterations", "residual_history_R"}. A blade's "points" are its tip vortex from the
 // blade on: the near wake's tip edge, the rolled-up tip vortex, then its straight continuation (from index
 // "continuation_from"). The picture shows top and side views of the tip vortices at psi = 0.
