@@ -2,7 +2,9 @@
 // (wake_hover_rotor.hpp). References:
 //  - Momentum theory: lambda = sqrt(CT / 2) for a uniformly loaded disk (VALIDATION.md D2, G); a rotor of
 //    uniform bound circulation (ideal twist without tip loss) loads the disk uniformly. Prandtl's tip loss
-//    raises the thrust-weighted inflow of N blades by about 1 - F ~ (2 / N) lambda ... a few per cent.
+//    raises the thrust-weighted inflow of N blades by about 1 - F ~ (2 / N) lambda ... a few per cent; the
+//    reference with tip loss is blade-element momentum theory with Prandtl's factor on the same stations
+//    (Johnson, Rotorcraft Aeromechanics, 2013, ch. 3).
 //  - Landgrebe, "The Wake Geometry of a Hovering Helicopter Rotor and Its Influence on Rotor Performance",
 //    JAHS 17(4), 1972: tip-vortex radius r / R = 0.78 + 0.22 exp(-(0.145 + 27 CT) zeta), far-wake
 //    contraction 0.78 (VALIDATION.md G).
