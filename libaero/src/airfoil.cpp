@@ -15,6 +15,9 @@ namespace cbm::aero {
 
 double wrap_angle(double alpha_rad) {
   constexpr double two_pi = 2.0 * std::numbers::pi;
+  // Almost every angle a rotor evaluates already lies on (-pi, pi]: no reduction (remainder() was a
+  // tenth of a flight's time).
+  if (alpha_rad > -std::numbers::pi && alpha_rad <= std::numbers::pi) return alpha_rad;
   // remainder() gives [-pi, pi] without a loop, exactly for any magnitude; -pi belongs to +pi here.
   const double a = std::remainder(alpha_rad, two_pi);
   return a <= -std::numbers::pi ? a + two_pi : a;

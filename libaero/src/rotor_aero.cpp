@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include <fmt/format.h>
+
 namespace cbm::aero {
 
 double SpanTable::at(double x) const {
@@ -13,6 +15,15 @@ double SpanTable::at(double x) const {
   const std::size_t k = static_cast<std::size_t>(hi - r.begin());
   const double t = (x - r[k - 1]) / (r[k] - r[k - 1]);
   return (1 - t) * values[k - 1] + t * values[k];
+}
+
+std::vector<DynamicStallTable> AeroSpec::stall_constants(const std::string& source) const {
+  std::vector<DynamicStallTable> out;
+  for (std::size_t k = 0; k < airfoils.models.size(); ++k) {
+    const std::optional<DynamicStallTable> given = k < dynamic_stall.size() ? dynamic_stall[k] : std::nullopt;
+    out.push_back(dynamic_stall_for(airfoils.models[k], given, fmt::format("{}: aero.airfoils[{}]", source, k)));
+  }
+  return out;
 }
 
 }  // namespace cbm::aero

@@ -98,6 +98,7 @@ struct Rd {
       else fail("aero.tip_loss", fmt::format("unknown tip loss '{}' (prandtl or none)", v));
     }
     if (n["compressibility"]) a.compressibility = boolean(n["compressibility"], "aero.compressibility");
+    if (n["unsteady"]) a.unsteady = parse_unsteady_model(word(n["unsteady"], "aero.unsteady"), y.file(), "aero.unsteady");
     const YAML::Node af = n["airfoils"];
     if (!af || !af.IsSequence() || af.size() == 0) fail("aero.airfoils", "missing (a list of {r, table | builtin})");
     for (std::size_t i = 0; i < af.size(); ++i) {
@@ -130,11 +131,22 @@ struct Rd {
       }
       a.airfoils.r.push_back(r);
       a.airfoils.models.push_back(std::move(model));
+      a.dynamic_stall.push_back(e["dynamic_stall"] ? std::optional(read_dynamic_stall(e["dynamic_stall"], y, p + ".dynamic_stall"))
+                                                   : std::nullopt);
     }
     // Compressibility flag applies to built-in models declared before the flag was read too.
     for (auto& m : a.airfoils.models) {
       if (auto* l = std::get_if<LinearModel>(&m)) l->compressibility = a.compressibility;
       if (auto* c = std::get_if<Naca0012Model>(&m)) c->compressibility = a.compressibility;
+    }
+    if (a.unsteady == UnsteadyModel::LeishmanBeddoes) {
+      // Every airfoil needs its constants (a C81 table without them is an error naming it), in range
+      // and below the table's stall.
+      validate(a.stall_constants(y.file()), a.airfoils, y.file());
+    } else {
+      for (std::size_t k = 0; k < a.dynamic_stall.size(); ++k)
+        if (a.dynamic_stall[k])
+          warn(fmt::format("aero.airfoils[{}].dynamic_stall: used by aero.unsteady: leishman_beddoes only (ignored)", k));
     }
     return a;
   }

@@ -122,3 +122,58 @@ TEST(AeroPeriodic, ConvergesWithHarmonicsModesAndInflowStates) {
 
 }  // namespace
 }  // namespace cbm::dyn
+
+namespace cbm::dyn {
+namespace {
+
+// Unsteady airfoils in the rotor (aero.unsteady; unsteady_sections.hpp): the harmonic balance with the
+// sections' periodic response (delta airloads, Anderson-accelerated) and the time march with every
+// blade's section states marching with it reach the same periodic solution. Two blades on offset flap
+// hinges at mu 0.3 with a large cyclic: the retreating side stalls dynamically under
+// Leishman-Beddoes. The methods differ by the march's step error (Newmark, second order, and the
+// airfoil steps, first order, both at 360 steps per revolution) and the harmonic truncation: the
+// flapping agrees within 1e-3 of its amplitude, the thrust within 1e-3 (measured below).
+TEST(AeroPeriodic, UnsteadyHarmonicBalanceEqualsTimeMarching) {
+  for (UnsteadyModel model : {UnsteadyModel::Theodorsen, UnsteadyModel::LeishmanBeddoes}) {
+    AeroRotor r = test::offset_rotor(8.0, -8.0, 0.05, InflowKind::Uniform, 2);
+    r.in.aero.lifting_line.airfoils.models = {Naca0012Model{true}};
+    r.in.aero.lifting_line.unsteady = model;
+    r.in.aero.lifting_line.dynamic_stall = {std::nullopt};
+    FlightSpec f = fixed_controls(0.3);
+    f.trim.theta0_deg = 12.0, f.trim.theta1s_deg = -6.0;
+    AeroelasticOptions o;
+    o.elements = 10;
+    o.modes = 2;
+    o.relinearisations = 0;
+    o.harmonics = 12;
+    const FlightResult hb = analyse_flight(r, f, o);
+    ASSERT_TRUE(hb.converged) << to_string(model);
+    EXPECT_GT(hb.unsteady_iterations, 0);
+    o.method = PeriodicMethod::TimeMarching;
+    o.steps_per_rev = 360;
+    const FlightResult tm = analyse_flight(r, f, o);
+    ASSERT_TRUE(tm.converged) << to_string(model);
+    // Quasi-steady for scale: what the unsteady sections change.
+    AeroRotor q = r;
+    q.in.aero.lifting_line.unsteady = UnsteadyModel::QuasiSteady;
+    o.method = PeriodicMethod::HarmonicBalance;
+    const FlightResult qs = analyse_flight(q, f, o);
+    double minf = 1e9;
+    for (const auto& row : hb.disk.separation)
+      for (double v : row) minf = std::min(minf, v);
+    const double d = flap_difference(hb, tm), dq = flap_difference(hb, qs);
+    std::printf("%s: HB against TM: flapping %.2e, CT %.2e; against quasi-steady: flapping %.2e, CT %.2e; "
+                "%d delta-airloads iterations; smallest separation point f %.3f\n",
+                to_string(model).c_str(), d, tm.perf.CT / hb.perf.CT - 1, dq, qs.perf.CT / hb.perf.CT - 1,
+                hb.unsteady_iterations, minf);
+    EXPECT_LT(d, 1e-3) << to_string(model);
+    EXPECT_NEAR(tm.perf.CT, hb.perf.CT, 1e-3 * hb.perf.CT) << to_string(model);
+    EXPECT_GT(dq, 10 * d) << "the unsteady sections must change the solution more than the two methods differ";
+    if (model == UnsteadyModel::LeishmanBeddoes) {
+      EXPECT_LT(minf, 0.5);  // the retreating side separates
+    }
+  }
+}
+
+}  // namespace
+}  // namespace cbm::dyn

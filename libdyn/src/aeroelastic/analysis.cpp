@@ -1,6 +1,9 @@
 // Hover and forward flight: the model set-up, the linearisation updates, trim, and the outputs.
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <numeric>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -12,6 +15,7 @@
 #include "periodic.hpp"
 #include "setup.hpp"
 #include "time_march.hpp"
+#include "unsteady_sections.hpp"
 
 namespace cbm::dyn {
 
@@ -234,16 +238,99 @@ Controls estimate_controls(const AeroSetup& su, double ct, double mu, double sha
   return c;
 }
 
+/// How the delta-airloads iteration of the unsteady sections ended.
+struct UnsteadyOutcome {
+  int iterations = 0;     // periodic solutions with the sections' increments
+  double change = 0.0;    // last change of the increments between two of them [-]
+  bool settled = true;    // change within the tolerance (and every station's response periodic)
+};
+
 struct Solved {
   std::unique_ptr<Linearised> lin;
   std::unique_ptr<PeriodicProblem> problem;
   PeriodicSolution sol;
   Eigen::VectorXd mean_aero;  // mean aerodynamic nodal loads of the linearisation point (empty: none)
+  UnsteadyOutcome unsteady;
 };
+
+/// Azimuths of the sections' periodic response: a multiple of the harmonic balance's grid (nt) and
+/// of K (the output azimuths, or 1), at least opt.unsteady_points.
+int response_points(const AeroelasticOptions& opt, int nt, int K) {
+  const int l = std::lcm(nt, K);
+  return l * std::max(1, (opt.unsteady_points + l - 1) / l);
+}
+
+/// The increments as one vector (grid point, station, cl/cd/cm) and back.
+Eigen::VectorXd flatten(const std::vector<std::vector<AirfoilCoefficients>>& d) {
+  std::size_t n = 0;
+  for (const auto& row : d) n += 3 * row.size();
+  Eigen::VectorXd v(static_cast<Eigen::Index>(n));
+  Eigen::Index k = 0;
+  for (const auto& row : d)
+    for (const AirfoilCoefficients& c : row) v(k++) = c.cl, v(k++) = c.cd, v(k++) = c.cm;
+  return v;
+}
+std::vector<std::vector<AirfoilCoefficients>> unflatten(const Eigen::VectorXd& v, std::size_t points, std::size_t stations) {
+  std::vector<std::vector<AirfoilCoefficients>> d(points, std::vector<AirfoilCoefficients>(stations));
+  Eigen::Index k = 0;
+  for (auto& row : d)
+    for (AirfoilCoefficients& c : row) c.cl = v(k++), c.cd = v(k++), c.cm = v(k++);
+  return d;
+}
+
+/// The delta-airloads iteration (unsteady_sections.hpp): the periodic solution with the increments of
+/// the sections' periodic response to it frozen, again until the increments settle. The plain
+/// iteration d <- G(d) diverges where a lightly damped mode (an undamped lag mode) answers the
+/// increments' phase lag, which the quasi-steady Jacobian does not see; Anderson acceleration (a
+/// secant method on the last kAndersonDepth iterates, Walker & Ni 2011) converges it.
+PeriodicSolution solve_unsteady(UnsteadySections& us, PeriodicProblem& pb, PeriodicSolution s, int points,
+                                const AeroelasticOptions& opt, UnsteadyOutcome& out) {
+  constexpr int kAndersonDepth = 10;
+  constexpr double kMixing = 0.7;  // share of the new residual taken in each step [-]
+  const int nt = pb.basis().samples();
+  const std::size_t ns = pb.blade().stations->size();
+  Eigen::VectorXd x = pb.coefficient_increments().empty() ? Eigen::VectorXd() : flatten(pb.coefficient_increments());
+  std::vector<Eigen::VectorXd> xs, fs;  // past iterates and residuals G(x) - x
+  out = {};
+  out.settled = false;
+  out.change = INFINITY;
+  for (int it = 0; it < opt.unsteady_iterations && s.converged; ++it) {
+    // The sections need not repeat more finely than the increments will change this iteration.
+    const UnsteadySections::Periodic per = us.periodic(pb, s, points, 1e-2 * out.change);
+    const Eigen::VectorXd g = flatten(UnsteadySections::increments(per, points / nt));
+    if (x.size() != g.size()) x = Eigen::VectorXd::Zero(g.size());
+    const Eigen::VectorXd f = g - x;
+    out.change = f.cwiseAbs().maxCoeff();
+    if (out.change <= opt.unsteady_tolerance && per.converged) {
+      out.settled = true;  // s was solved with increments this close to its own
+      break;
+    }
+    xs.push_back(x);
+    fs.push_back(f);
+    if (static_cast<int>(xs.size()) > kAndersonDepth + 1) xs.erase(xs.begin()), fs.erase(fs.begin());
+    Eigen::VectorXd next = x + kMixing * f;
+    const int m = static_cast<int>(xs.size()) - 1;
+    if (m > 0) {
+      Eigen::MatrixXd dF(f.size(), m), dX(f.size(), m);
+      for (int k = 0; k < m; ++k) {
+        dF.col(k) = fs[static_cast<std::size_t>(k + 1)] - fs[static_cast<std::size_t>(k)];
+        dX.col(k) = xs[static_cast<std::size_t>(k + 1)] - xs[static_cast<std::size_t>(k)];
+      }
+      const Eigen::VectorXd gamma = dF.colPivHouseholderQr().solve(f);
+      next = x + kMixing * f - (dX + kMixing * dF) * gamma;
+    }
+    x = next;
+    pb.set_coefficient_increments(unflatten(x, static_cast<std::size_t>(nt), ns));
+    s = pb.solve(s, true);
+    ++out.iterations;
+  }
+  return s;
+}
 
 /// Solves one condition with the linearisation updates.
 Solved solve_condition(const AeroSetup& su, const AeroelasticOptions& opt, const TrimProblem& trim,
-                       const PeriodicOptions& po, Controls c0, double V, double ct_guess, const Solved* warm) {
+                       const PeriodicOptions& po, Controls c0, double V, double ct_guess, const Solved* warm,
+                       UnsteadySections* us = nullptr, int points = 0) {
   Solved out;
   const Eigen::VectorXd none;
   out.lin = linearise(su, opt, c0.theta0, warm ? warm->mean_aero : none, warm ? &warm->lin->modal.steady : nullptr, V,
@@ -262,15 +349,29 @@ Solved solve_condition(const AeroSetup& su, const AeroelasticOptions& opt, const
     s.X = X;
   }
   s = out.problem->solve(s);
-  for (int k = 0; k < opt.relinearisations && s.converged; ++k) {
-    out.mean_aero = mean_aero_loads(*out.problem, s);
-    auto lin = linearise(su, opt, s.c.theta0, out.mean_aero, &out.lin->modal.steady, V, s.c.shaft);
+  auto relinearise = [&](PeriodicSolution from) {
+    out.mean_aero = mean_aero_loads(*out.problem, from);  // with the unsteady increments when there are any
+    auto lin = linearise(su, opt, from.c.theta0, out.mean_aero, &out.lin->modal.steady, V, from.c.shaft);
     auto pb = std::make_unique<PeriodicProblem>(lin->aero, su.blades, trim, po);
-    PeriodicSolution s1 = reproject(out.lin->modal, lin->modal, s);
+    // The increments belong to azimuths and stations, not to the linearisation: they carry over.
+    pb->set_coefficient_increments(out.problem->coefficient_increments());
+    PeriodicSolution s1 = reproject(out.lin->modal, lin->modal, from);
     s1 = pb->solve(s1);
     out.lin = std::move(lin);
     out.problem = std::move(pb);
-    s = s1;
+    return s1;
+  };
+  for (int k = 0; k < opt.relinearisations && s.converged; ++k) s = relinearise(s);
+  if (us && us->active() && s.converged) {
+    // The unsteady sections on the quasi-steady linearisation, then once more about the mean loads
+    // with them (the increments carry over and settle in a few iterations).
+    s = solve_unsteady(*us, *out.problem, s, points, opt, out.unsteady);
+    if (opt.relinearisations > 0 && s.converged) {
+      const int first = out.unsteady.iterations;
+      s = relinearise(s);
+      s = solve_unsteady(*us, *out.problem, s, points, opt, out.unsteady);
+      out.unsteady.iterations += first;
+    }
   }
   out.sol = s;
   return out;
@@ -453,9 +554,19 @@ FlightResult analyse_flight(const RotorModel& rotor, const AeroelasticInputs& in
     c.theta1s = spec.trim.theta1s_deg * kDeg;
   }
 
+  // Output series: K azimuths, a multiple of N so that the other blades fall on the grid.
+  const int N = rotor.blades;
+  const int K = (std::max(opt.output_points, 2 * (2 * N + 2)) + N - 1) / N * N;
+  // The sections' unsteady airfoils (none when quasi-steady), on the lifting line of the beam mesh.
+  const BeamSystem mesh = build_beam_system(su.blade, {opt.elements});
+  UnsteadySections us(make_stations(mesh, su.blade, in.aero.lifting_line, opt.aero_points), in.aero.lifting_line, su.env,
+                      rotor.name);
+  int points = 0;
+
   Solved sv;
   if (opt.method == PeriodicMethod::HarmonicBalance) {
-    sv = solve_condition(su, opt, trim, po, c, V, ct_guess, nullptr);
+    points = response_points(opt, PeriodicProblem::grid_points(po, N, su.inflow), 1);
+    sv = solve_condition(su, opt, trim, po, c, V, ct_guess, nullptr, &us, points);
   } else {
     if (spec.trim.type != TrimType::None)
       throw InputError(rotor.name, "--method time_marching", "checks a given set of controls only (trim type none)");
@@ -465,8 +576,15 @@ FlightResult analyse_flight(const RotorModel& rotor, const AeroelasticInputs& in
     to.tolerance = opt.march_tolerance;
     sv.lin = linearise(su, opt, c.theta0, Eigen::VectorXd(), nullptr, V, c.shaft);
     sv.problem = std::make_unique<PeriodicProblem>(sv.lin->aero, su.blades, trim, po);
-    const MarchResult mr = march_to_periodic(*sv.problem, c, ct_guess, to);
+    const MarchResult mr = march_to_periodic(*sv.problem, c, ct_guess, to, us.active() ? &us : nullptr);
     sv.sol = mr.solution;
+    if (us.active()) {
+      // The rotor means come from the problem's airloads: give it the sections' periodic response
+      // to the marched solution (the march's own increments are per step, not per grid point).
+      const int nt = sv.problem->basis().samples();
+      const int pts = response_points(opt, nt, 1);
+      sv.problem->set_coefficient_increments(UnsteadySections::increments(us.periodic(*sv.problem, sv.sol, pts), pts / nt));
+    }
   }
   const PeriodicProblem& pb = *sv.problem;
   const PeriodicSolution& s = sv.sol;
@@ -491,10 +609,18 @@ FlightResult analyse_flight(const RotorModel& rotor, const AeroelasticInputs& in
   out.time_points = pb.basis().samples();
   out.inflow_states = su.inflow.size();
   for (const Mode& m : sv.lin->modal.modes) out.modes.push_back({m.kind, m.order, m.per_rev});
-
-  // Output series: K azimuths, a multiple of N so that the other blades fall on the grid.
-  const int N = rotor.blades;
-  const int K = (std::max(opt.output_points, 2 * (2 * N + 2)) + N - 1) / N * N;
+  out.unsteady = us.model();
+  out.unsteady_iterations = sv.unsteady.iterations;
+  out.unsteady_change = sv.unsteady.change;
+  if (us.active() && opt.method == PeriodicMethod::HarmonicBalance) out.converged = out.converged && sv.unsteady.settled;
+  // The sections' periodic response to the solution at the output azimuths (every K-th of its grid).
+  UnsteadySections::Periodic response;
+  std::vector<IncrementSource> output_sources;
+  if (us.active()) {
+    points = response_points(opt, pb.basis().samples(), K);  // a multiple of the outputs' too
+    response = us.periodic(pb, s, points);
+    for (int k = 0; k < K; ++k) output_sources.emplace_back(&response.delta[static_cast<std::size_t>(k * (points / K))]);
+  }
   // Section loads at r/R 0.1..0.9 on the blade (arc length r R - hub radius), then at the stations asked for.
   const double L = sv.lin->sys.length;
   std::vector<double> s_out;
@@ -514,22 +640,31 @@ FlightResult analyse_flight(const RotorModel& rotor, const AeroelasticInputs& in
   for (int k = 0; k < K; ++k) {
     const double psi = 2.0 * std::numbers::pi * k / K;
     out.psi_deg.push_back(psi / kDeg);
-    const InstantState st = pb.instant_at(s, psi);
+    InstantState st = pb.instant_at(s, psi);
+    if (!output_sources.empty()) st.coefficients = &output_sources[static_cast<std::size_t>(k)];
     const auto tip = tip_response(su, *sv.lin, st);
     out.tip_flap_m.push_back(tip[0]);
     out.tip_lag_m.push_back(tip[1]);
     out.tip_torsion_deg.push_back(tip[2] / kDeg);
     const std::vector<StationLoads> sl = station_results(sv.lin->aero, st);
-    std::vector<double> al, ma, cn;
-    for (const StationLoads& l : sl) {
+    std::vector<double> al, ma, cn, cm, cc, sep;
+    for (std::size_t i = 0; i < sl.size(); ++i) {
+      const StationLoads& l = sl[i];
       al.push_back(l.alpha / kDeg);
       ma.push_back(l.mach);
       const double c_n = l.coef.cl * l.tip_loss * std::cos(l.alpha) + l.coef.cd * std::sin(l.alpha);
+      const double c_c = l.coef.cl * l.tip_loss * std::sin(l.alpha) - l.coef.cd * std::cos(l.alpha);
       cn.push_back(l.mach * l.mach * c_n);
+      cm.push_back(l.mach * l.mach * l.coef.cm);
+      cc.push_back(l.mach * l.mach * c_c);
+      if (us.active()) sep.push_back(response.coef[static_cast<std::size_t>(k * (points / K))][i].f);
     }
     out.disk.alpha_deg.push_back(al);
     out.disk.mach.push_back(ma);
     out.disk.m2cn.push_back(cn);
+    out.disk.m2cm.push_back(cm);
+    out.disk.m2cc.push_back(cc);
+    if (us.active()) out.disk.separation.push_back(sep);
     const BladeLoads bl = blade_loads(sv.lin->aero, st, second_derivative(pb, s, psi), sl, s_out);
     out.root_loads.push_back(bl.root);
     for (int c6 = 0; c6 < 6; ++c6) rot[static_cast<std::size_t>(c6)].push_back(bl.root(c6));

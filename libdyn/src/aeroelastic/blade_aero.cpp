@@ -175,7 +175,10 @@ InstantResult evaluate(const BladeAero& b, const InstantState& s, bool jacobian)
     L.pos.rb = std::min(L.pos.rb, 1.0);
     const double psi_p = s.psi + L.pos.dpsi;
     L.lambda_i = b.inflow->induced(s.x, L.pos.rb, psi_p, flow);
-    const StationLoads sl = station_loads(st, L.k, L.lambda_i, s.psi, env);
+    const aero::SectionFlow fl = aero::section_flow(st, L.k, L.lambda_i, s.psi, env);
+    const AirfoilCoefficients quasi = aero::coefficients(*env.airfoils, st.r, fl.alpha, fl.mach);
+    const AirfoilCoefficients coef = s.coefficients ? s.coefficients->at(i, fl, quasi) : quasi;
+    const StationLoads sl = aero::station_loads(st, fl, coef, env);
     const StationOut y = outputs(sl, 1.0);
     Vector6d gen;
     gen << y.segment<3>(0), y.segment<3>(3);
@@ -199,7 +202,11 @@ InstantResult evaluate(const BladeAero& b, const InstantState& s, bool jacobian)
       else if (c < 9) k.du(c - 6) += (h = hv);
       else if (c < 12) k.dpsi(c - 9) += (h = hw);
       else lam += (h = hl);
-      Y.col(c) = (outputs(station_loads(st, k, lam, s.psi, env), 1.0) - y) / h;
+      // The unsteady increment (coef - quasi) is held: the Jacobian is the quasi-steady one.
+      const aero::SectionFlow fk = aero::section_flow(st, k, lam, s.psi, env);
+      AirfoilCoefficients ck = aero::coefficients(*env.airfoils, st.r, fk.alpha, fk.mach);
+      ck.cl += coef.cl - quasi.cl, ck.cd += coef.cd - quasi.cd, ck.cm += coef.cm - quasi.cm;
+      Y.col(c) = (outputs(aero::station_loads(st, fk, ck, env), 1.0) - y) / h;
     }
     // d lambda_i / d x at the station's position.
     for (int c = 0; c < nx; ++c) {
@@ -228,7 +235,7 @@ InstantResult evaluate(const BladeAero& b, const InstantState& s, bool jacobian)
   return r;
 }
 
-std::vector<StationLoads> station_results(const BladeAero& b, const InstantState& s) {
+std::vector<aero::SectionFlow> station_flows(const BladeAero& b, const InstantState& s) {
   const ModalModel& m = *b.modal;
   const StationModes& at = *b.at;
   AeroEnvironment env = b.env;
@@ -236,15 +243,31 @@ std::vector<StationLoads> station_results(const BladeAero& b, const InstantState
   const RotorFlow flow = rotor_flow(env, s.c.shaft);
   const double dth = control_pitch(s.c, s.psi) - m.collective;
   const double dth1 = -s.c.theta1c * std::sin(s.psi) + s.c.theta1s * std::cos(s.psi);
-  std::vector<StationLoads> out;
+  std::vector<aero::SectionFlow> out;
   const std::vector<AeroStation>& stations = *b.stations;
+  out.reserve(stations.size());
   for (std::size_t i = 0; i < stations.size(); ++i) {
     const Vector6d pos = at.steady[i] + at.psi[i] * dth + at.G[i] * s.eta;
     const Vector6d vel = m.omega * (at.psi[i] * dth1 + at.G[i] * s.deta);
     const StationKinematics k{pos.head<3>(), pos.tail<3>(), vel.head<3>(), vel.tail<3>()};
     StationPosition p = station_position(stations[i], k, env.radius);
     p.rb = std::min(p.rb, 1.0);
-    out.push_back(station_loads(stations[i], k, b.inflow->induced(s.x, p.rb, s.psi + p.dpsi, flow), s.psi, env));
+    out.push_back(aero::section_flow(stations[i], k, b.inflow->induced(s.x, p.rb, s.psi + p.dpsi, flow), s.psi, env));
+  }
+  return out;
+}
+
+std::vector<StationLoads> station_results(const BladeAero& b, const InstantState& s) {
+  AeroEnvironment env = b.env;
+  env.shaft = s.c.shaft;
+  const std::vector<aero::SectionFlow> flows = station_flows(b, s);
+  std::vector<StationLoads> out;
+  const std::vector<AeroStation>& stations = *b.stations;
+  out.reserve(stations.size());
+  for (std::size_t i = 0; i < stations.size(); ++i) {
+    const aero::SectionFlow& fl = flows[i];
+    const AirfoilCoefficients quasi = aero::coefficients(*env.airfoils, stations[i].r, fl.alpha, fl.mach);
+    out.push_back(aero::station_loads(stations[i], fl, s.coefficients ? s.coefficients->at(i, fl, quasi) : quasi, env));
   }
   return out;
 }

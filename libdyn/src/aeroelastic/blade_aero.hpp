@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "aero_names.hpp"
+#include "coefficient_source.hpp"
 #include "cbm/dyn/beam_system.hpp"
 #include "cbm/dyn/blade_model.hpp"
 #include "modal_model.hpp"
@@ -62,6 +63,8 @@ struct InstantState {
   Eigen::VectorXd deta;    // d eta / d psi
   Eigen::VectorXd x;       // inflow states
   Controls c;
+  /// Where the section coefficients come from (null: the static tables, quasi-steady).
+  const CoefficientSource* coefficients = nullptr;
 };
 
 struct InstantResult {
@@ -77,6 +80,10 @@ InstantResult evaluate(const BladeAero& b, const InstantState& s, bool jacobian)
 
 /// Per-station loads at one instant (for outputs: angle of attack, Mach, normal force, ...).
 std::vector<StationLoads> station_results(const BladeAero& b, const InstantState& s);
+
+/// Per-station flow at one instant (what the coefficients are looked up at, and the unsteady models'
+/// input).
+std::vector<aero::SectionFlow> station_flows(const BladeAero& b, const InstantState& s);
 
 /// Flow parameters of the inflow model for a condition: mu = V cos a_s / (Omega R), lambda_free =
 /// -V sin a_s / (Omega R).

@@ -88,6 +88,10 @@ PeriodicProblem::PeriodicProblem(const BladeAero& blade, int blades, const TrimP
     }
 }
 
+int PeriodicProblem::grid_points(const PeriodicOptions& o, int blades, const InflowModel& inflow) {
+  return samples_of(o, blades, inflow);
+}
+
 std::vector<int> PeriodicProblem::unknown_controls() const {
   if (trim_.collective_only) return {0};
   switch (trim_.type) {
@@ -115,7 +119,16 @@ InstantState PeriodicProblem::instant(const PeriodicSolution& s, int j) const {
   st.deta = s.E * basis_.S1().row(j).transpose();
   st.x = s.X * xbasis_.S().row(j).transpose();
   st.c = s.c;
+  if (!sources_.empty()) st.coefficients = &sources_[static_cast<std::size_t>(j)];
   return st;
+}
+
+void PeriodicProblem::set_coefficient_increments(std::vector<std::vector<AirfoilCoefficients>> deltas) {
+  if (!deltas.empty() && static_cast<int>(deltas.size()) != basis_.samples())
+    throw InputError("", "unsteady increments", "one set per azimuth of the harmonic balance is needed");
+  deltas_ = std::move(deltas);
+  sources_.clear();
+  for (const auto& d : deltas_) sources_.emplace_back(&d);
 }
 
 InstantState PeriodicProblem::instant_at(const PeriodicSolution& s, double psi) const {
@@ -263,7 +276,7 @@ double PeriodicProblem::step_norm(const Eigen::VectorXd& dz) const {
   return out;
 }
 
-PeriodicSolution PeriodicProblem::solve(PeriodicSolution s) const {
+PeriodicSolution PeriodicProblem::solve(PeriodicSolution s, bool keep_jacobian) const {
   const ModalModel& m = *blade_.modal;
   const int NH = basis_.size(), NX = xbasis_.size(), nt = basis_.samples();
   if (s.E.rows() != n_ || s.E.cols() != NH || s.X.rows() != nx_ || s.X.cols() != NX)
@@ -284,7 +297,9 @@ PeriodicSolution PeriodicProblem::solve(PeriodicSolution s) const {
   const double N = blades_;
   const double span = trim_.flap_span;
 
-  Evaluation ev = evaluate(s, true);
+  Eigen::PartialPivLU<Eigen::MatrixXd>& lu = lu_;
+  bool fresh = !(keep_jacobian && have_lu_ && lu_.rows() == nz);
+  Evaluation ev = evaluate(s, fresh);
   Eigen::VectorXd R = residual(s, ev);
   double rnorm = R.cwiseProduct(w).norm();
   s.converged = false;
@@ -292,8 +307,6 @@ PeriodicSolution PeriodicProblem::solve(PeriodicSolution s) const {
   // Newton with the Jacobian kept while it works: a fresh one when the last step needed backtracking
   // or reduced the residual by less than a factor 4 (the aerodynamic part costs 13 station
   // evaluations per station and azimuth; near the solution one Jacobian serves several steps).
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
-  bool fresh = true;
   for (int it = 0; it < opt_.max_iterations; ++it) {
     if (fresh) {
     Eigen::MatrixXd J = Eigen::MatrixXd::Zero(nz, nz);
@@ -393,6 +406,7 @@ PeriodicSolution PeriodicProblem::solve(PeriodicSolution s) const {
       }
     }
     lu.compute(J);
+    have_lu_ = true;
     }
     const Eigen::VectorXd dz = -lu.solve(R);
     if (!dz.allFinite()) break;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/LU>
 
 #include "blade_aero.hpp"
 #include "cbm/dyn/flight_spec.hpp"
@@ -55,6 +56,9 @@ class PeriodicProblem {
 public:
   PeriodicProblem(const BladeAero& blade, int blades, const TrimProblem& trim, const PeriodicOptions& options);
 
+  /// Azimuth points of the problem's grid for these options, blades and inflow model.
+  static int grid_points(const PeriodicOptions& o, int blades, const InflowModel& inflow);
+
   const FourierBasis& basis() const { return basis_; }
   const FourierBasis& inflow_basis() const { return xbasis_; }
   int blades() const { return blades_; }
@@ -63,12 +67,22 @@ public:
   /// A first state: zero response, the inflow of momentum theory at ct_guess, the given controls.
   PeriodicSolution initial(const Controls& c, double ct_guess) const;
   /// Newton from `start` (its sizes must match this problem).
-  PeriodicSolution solve(PeriodicSolution start) const;
+  /// Newton from `start` (its sizes must match this problem). keep_jacobian: start with the
+  /// factorised Jacobian of the last solve of this problem, when there is one (the delta-airloads
+  /// iteration solves nearby problems over and over; a Jacobian that stops giving good steps is
+  /// refreshed as within one solve).
+  PeriodicSolution solve(PeriodicSolution start, bool keep_jacobian) const;
+  PeriodicSolution solve(PeriodicSolution start) const { return solve(std::move(start), false); }
 
   /// Blade 0 at grid point j of a solution.
   InstantState instant(const PeriodicSolution& s, int j) const;
   /// Blade 0 at any azimuth psi of a solution.
   InstantState instant_at(const PeriodicSolution& s, double psi) const;
+
+  /// Unsteady increments of the section coefficients, frozen: deltas[j][i] at grid point j and station
+  /// i (unsteady_sections.hpp); the evaluation adds them to the static coefficients (empty: none).
+  void set_coefficient_increments(std::vector<std::vector<AirfoilCoefficients>> deltas);
+  const std::vector<std::vector<AirfoilCoefficients>>& coefficient_increments() const { return deltas_; }
 
   /// Rotor-level means of a solution (from the aerodynamic loads, which carry the means exactly).
   struct Means {
@@ -97,6 +111,10 @@ private:
   FourierBasis basis_, xbasis_;
   int n_ = 0, nx_ = 0;
   Eigen::VectorXd mode_scale_;  // tip displacement per unit modal coordinate [m]
+  std::vector<std::vector<AirfoilCoefficients>> deltas_;  // [grid point][station]; empty: quasi-steady
+  std::vector<IncrementSource> sources_;                  // one per grid point, over deltas_
+  mutable Eigen::PartialPivLU<Eigen::MatrixXd> lu_;       // the last factorised Jacobian
+  mutable bool have_lu_ = false;
 };
 
 }  // namespace cbm::dyn::detail

@@ -9,7 +9,8 @@
 
 namespace cbm::dyn::detail {
 
-MarchResult march_to_periodic(const PeriodicProblem& pb, const Controls& c, double ct_guess, const TimeMarchOptions& o) {
+MarchResult march_to_periodic(const PeriodicProblem& pb, const Controls& c, double ct_guess, const TimeMarchOptions& o,
+                              const UnsteadySections* sections) {
   const BladeAero& b = pb.blade();
   const ModalModel& m = *b.modal;
   const InflowModel& inflow = *b.inflow;
@@ -26,6 +27,11 @@ MarchResult march_to_periodic(const PeriodicProblem& pb, const Controls& c, doub
       dd(N, Eigen::VectorXd::Zero(n));
   std::vector<Eigen::PartialPivLU<Eigen::MatrixXd>> lu(N);
 
+  // Every blade's unsteady sections march with it: each evaluation of a step starts again from the
+  // states at the step's start; they move on when the step is done.
+  std::vector<MarchSections> marching;
+  if (sections)
+    for (int k = 0; k < N; ++k) marching.emplace_back(*sections, h);
   auto state = [&](int blade, double psi0, const Eigen::VectorXd& e, const Eigen::VectorXd& de, const Eigen::VectorXd& xs) {
     InstantState s;
     s.psi = psi0 + 2.0 * std::numbers::pi * blade / N;
@@ -33,8 +39,11 @@ MarchResult march_to_periodic(const PeriodicProblem& pb, const Controls& c, doub
     s.deta = de;
     s.x = xs;
     s.c = c;
+    if (!marching.empty()) s.coefficients = &marching[static_cast<std::size_t>(blade)];
     return s;
   };
+  for (int k = 0; k < static_cast<int>(marching.size()); ++k)
+    marching[static_cast<std::size_t>(k)].start(station_flows(b, state(k, 0.0, eta[k], deta[k], x)));
   auto accel_residual = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& e, const Eigen::VectorXd& de,
                             const Eigen::VectorXd& Q) { return W * W * a + W * m.D * de + m.lambda.cwiseProduct(e) - Q; };
 
@@ -128,6 +137,7 @@ MarchResult march_to_periodic(const PeriodicProblem& pb, const Controls& c, doub
         eta[k] = e1[k];
         deta[k] = de1[k];
         dd[k] = a[k];
+        if (!marching.empty()) marching[static_cast<std::size_t>(k)].commit();
       }
       x = x1;
       tau = tau1;

@@ -8,6 +8,7 @@
 // its mean only. Converged when the harmonics of blade 0 change by less than the tolerance (scaled
 // tip displacement over R) from one revolution to the next.
 #include "periodic.hpp"
+#include "unsteady_sections.hpp"
 
 namespace cbm::dyn::detail {
 
@@ -24,7 +25,8 @@ struct MarchResult {
   double change = 0.0;        // last change between revolutions (scaled)
 };
 
+/// `sections` (may be null: quasi-steady): the unsteady airfoils, whose states march with every blade.
 MarchResult march_to_periodic(const PeriodicProblem& problem, const Controls& c, double ct_guess,
-                              const TimeMarchOptions& options);
+                              const TimeMarchOptions& options, const UnsteadySections* sections = nullptr);
 
 }  // namespace cbm::dyn::detail

@@ -76,7 +76,34 @@ struct StationLoads {
   double dynamic_pressure = 0.0;  // rho U^2 / 2 [Pa]
 };
 
-/// Loads of a station at blade azimuth psi_blade [rad] with induced inflow ratio lambda_i.
+/// The wind a station sees at one instant and what its coefficients are looked up at.
+struct SectionFlow {
+  Matrix3d E = Matrix3d::Identity();  // deflected aerodynamic axes (e1 axis, e2 chord toward LE, e3 up)
+  Matrix3d T = Matrix3d::Identity();  // tangent of the rotation vector (generalised moments)
+  Vector3d x = Vector3d::Zero();      // deflected axis point, rotating frame [m]
+  double w1 = 0.0, w2 = 0.0, w3 = 0.0;  // relative wind at the three-quarter chord along e1, e2, e3 [m/s]
+  double speed = 0.0;       // U = |(w2, w3)|, the speed normal to the blade axis [m/s]
+  double alpha = 0.0;       // angle of attack at the three-quarter chord [rad]
+  double mach = 0.0;        // U / speed of sound [-]
+  /// q = Omega_e1 c / U: the section's rotation about its own axis relative to the (non-rotating) air
+  /// (pitch and torsion rates, and the part of the rotor's rotation a coned or swept section turns
+  /// about its axis), nose up [-]; what the unsteady airfoil models take as the pitch rate.
+  double pitch_rate = 0.0;
+  double tip_loss = 1.0;          // Prandtl factor applied to the lift [-]
+  double dynamic_pressure = 0.0;  // rho U^2 / 2 [Pa]
+};
+
+/// The flow of a station at blade azimuth psi_blade [rad] with induced inflow ratio lambda_i.
+SectionFlow section_flow(const SectionGeometry& st, const StationKinematics& k, double lambda_i, double psi_blade,
+                         const AeroEnvironment& env);
+
+/// The loads of a station in that flow with the section coefficients `coef` (the static table's at
+/// (alpha, Mach), or an unsteady model's).
+StationLoads station_loads(const SectionGeometry& st, const SectionFlow& flow, const AirfoilCoefficients& coef,
+                           const AeroEnvironment& env);
+
+/// Loads of a station at blade azimuth psi_blade [rad] with induced inflow ratio lambda_i, with the
+/// static coefficients (quasi-steady).
 StationLoads station_loads(const SectionGeometry& st, const StationKinematics& k, double lambda_i, double psi_blade,
                            const AeroEnvironment& env);
 

@@ -1,11 +1,13 @@
 #pragma once
 // The aerodynamic description of a rotor (FORMATS.md section 7: blocks `aero`, `air`, `inflow`,
 // `rotation`) as plain values. Read with the rest of the rotor file by the rotor layer.
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "cbm/aero/airfoil.hpp"
 #include "cbm/aero/inflow.hpp"
+#include "cbm/aero/unsteady.hpp"
 
 namespace cbm::aero {
 
@@ -31,6 +33,14 @@ struct AeroSpec {
   AirfoilDistribution airfoils;
   TipLoss tip_loss = TipLoss::None;
   bool compressibility = true;  // Prandtl-Glauert on the built-in models (tables carry their own Mach)
+  /// Unsteady airfoil aerodynamics of the sections (`aero.unsteady`; cbm/aero/unsteady.hpp).
+  UnsteadyModel unsteady = UnsteadyModel::QuasiSteady;
+  /// Per airfoil entry (airfoils.models[k]) its dynamic-stall constants when the file gives them
+  /// (`dynamic_stall:`); dynamic_stall_for supplies the rest (the built-in NACA 0012's cited set).
+  std::vector<std::optional<DynamicStallTable>> dynamic_stall;
+  /// The constants each airfoil runs Leishman-Beddoes with (dynamic_stall_for of each entry; an
+  /// InputError for a C81 table without constants). `source` names the file in messages.
+  std::vector<DynamicStallTable> stall_constants(const std::string& source) const;
 };
 
 struct AirSpec {

@@ -52,6 +52,15 @@ struct AeroelasticOptions {
   int max_revolutions = 300;  // time marching
   double march_tolerance = 1e-7;  // time marching: change of the harmonics between revolutions
   int output_points = 72;     // azimuths of the output series (every 5 deg)
+  /// Unsteady airfoils (aero.unsteady): iterations of the periodic solution with the sections'
+  /// periodic response (the delta-airloads coupling), and the change of the coefficient increments
+  /// between two of them at which they have settled [-].
+  int unsteady_iterations = 40;
+  double unsteady_tolerance = 1e-5;
+  /// Azimuths of the sections' periodic response per revolution: at least this, a multiple of the
+  /// harmonic balance's grid and of the output azimuths; every station sub-steps to at most a quarter
+  /// semichord of travel between them.
+  int unsteady_points = 96;
   /// Where section loads are wanted besides r/R 0.1..0.9 (FlightResult::station_loads): normalised
   /// arc lengths along the blade axis (Station::r, 0 root .. 1 tip), e.g. the analysed sections
   /// for `cbm flight --strength`.
@@ -80,6 +89,10 @@ struct DiskData {
   std::vector<std::vector<double>> alpha_deg; // [azimuth][station] [deg]
   std::vector<std::vector<double>> mach;
   std::vector<std::vector<double>> m2cn;      // Mach^2 times the normal-force coefficient [-]
+  std::vector<std::vector<double>> m2cm;      // Mach^2 times the quarter-chord moment coefficient [-]
+  std::vector<std::vector<double>> m2cc;      // Mach^2 times the chord-force coefficient (toward the LE) [-]
+  /// Trailing-edge separation point f (1 attached) of the unsteady model; empty when quasi-steady.
+  std::vector<std::vector<double>> separation;
 };
 
 struct ModeSummary {
@@ -127,6 +140,9 @@ struct FlightResult {
   DiskData disk;
   std::vector<ModeSummary> modes;     // the rotating modes of the last linearisation
   int harmonics = 0, time_points = 0, inflow_states = 0;
+  aero::UnsteadyModel unsteady = aero::UnsteadyModel::QuasiSteady;
+  int unsteady_iterations = 0;     // solutions with the sections' periodic response (delta airloads)
+  double unsteady_change = 0.0;    // last change of the coefficient increments [-]
   double seconds = 0.0;               // wall time of the analysis [s]
 };
 
