@@ -11,6 +11,10 @@ if(CBM_WITH_CBM)
   target_link_libraries(bench_cbm_section PRIVATE cbm::cbm cbm_warnings)
   target_compile_definitions(bench_cbm_section PRIVATE CBM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_dependencies(benchmarks bench_cbm_section)
+  add_executable(bench_windio bench_windio.cpp)
+  target_link_libraries(bench_windio PRIVATE cbm::cbm cbm_warnings)
+  target_compile_definitions(bench_windio PRIVATE CBM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_dependencies(benchmarks bench_windio)
 endif()
 
 # libdyn benchmarks (issue 4) below.
@@ -67,3 +71,21 @@ add_executable(bench_wake bench_wake.cpp)
 target_link_libraries(bench_wake PRIVATE cbm::aero cbm_warnings)
 target_include_directories(bench_wake PRIVATE ${CMAKE_SOURCE_DIR}/tests/aero)  # the tests' minimal lifting line
 add_dependencies(benchmarks bench_wake)
+# Airframe vibration (issue 19): `cbm vibration` on the 20-mode SA349/2 SAMCEF airframe, phases and process.
+if(CBM_WITH_CBM AND CBM_WITH_DYN)
+  add_executable(bench_vibration bench_vibration.cpp)
+  target_link_libraries(bench_vibration PRIVATE cbm::dyn cbm_warnings)
+  target_compile_definitions(bench_vibration PRIVATE CBM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" CBM_EXE="$<TARGET_FILE:cbm>")
+  add_dependencies(bench_vibration cbm)
+  add_dependencies(benchmarks bench_vibration)
+endif()
+# Unsteady airfoil models (issue 17): step() cost per model and airfoil, a rotor revolution's worth,
+# the periodic response of a station, and `cbm airfoil`.
+add_executable(bench_airfoil bench_airfoil.cpp)
+target_link_libraries(bench_airfoil PRIVATE cbm::aero cbm_warnings)
+target_compile_definitions(bench_airfoil PRIVATE CBM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+if(TARGET cbm)
+  target_compile_definitions(bench_airfoil PRIVATE CBM_EXE="$<TARGET_FILE:cbm>")
+  add_dependencies(bench_airfoil cbm)
+endif()
+add_dependencies(benchmarks bench_airfoil)

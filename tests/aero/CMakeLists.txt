@@ -1,7 +1,12 @@
-# libaero tests: airfoil tables and models, inflow models, the vortex wake (each alone, no structure).
+# libaero tests: airfoil tables and models, inflow models, unsteady airfoil models, the vortex wake (each
+# alone, no structure).
 add_executable(test_aero
   test_airfoil.cpp
   test_inflow.cpp
+  test_unsteady_attached.cpp
+  test_unsteady_stall.cpp
+  test_unsteady_constants.cpp
+  test_unsteady_figures.cpp
   test_wake_kernel.cpp
   test_wake_hover.cpp
   test_wake_flight.cpp

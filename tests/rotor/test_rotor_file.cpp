@@ -106,10 +106,28 @@ TEST(RotorFileStrict, BlocksOfTheAeroelasticAnalysisAreKnown) {
   // Read by the aeroelastic reader (FORMATS.md section 7), not warned about here.
   std::string t = rotor() +
                   "aero: {chord: {r: [0, 1], m: [0.5, 0.5]}, root_cutout: 0.2, airfoils: [{r: 0, builtin: linear}]}\n"
-                  "air: {density: 1.225}\ninflow: {model: uniform}\nhover: {collective_deg: {from: 0, to: 12, steps: 13}}\n"
+                  "air: {density: 1.225, speed_of_sound: 340.3}\ninflow: {model: uniform}\nhover: {collective_deg: {from: 0, to: 12, steps: 13}}\n"
                   "flight: {mu: 0.15, trim: {type: wind_tunnel, ct: 0.006}}\nrotation: counterclockwise\n"
                   "nonstructural_mass: [{r: [0.2, 0.5], kg_per_m: 1.0, x2: 0.01}, {r: 0.9, kg: 0.5}]\n";
   EXPECT_TRUE(warnings_of(t).empty()) << warnings_of(t).front();
+}
+
+TEST(RotorFileStrict, MissingAirAndInflowAreSaid) {
+  // Defaults that change the answer are used with a word, not silently (issue 20).
+  const std::string aero = "aero: {chord: {r: [0, 1], m: [0.5, 0.5]}, airfoils: [{r: 0, builtin: linear}]}\n";
+  const std::vector<std::string> w = warnings_of(rotor() + aero);
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_NE(w[0].find("air: not given: ISA sea level is used"), std::string::npos) << w[0];
+  EXPECT_NE(w[1].find("inflow: not given: uniform momentum inflow is used"), std::string::npos) << w[1];
+  const std::vector<std::string> w2 = warnings_of(rotor() + aero + "air: {density: 1.0}\ninflow: {model: uniform}\n");
+  ASSERT_EQ(w2.size(), 1u);
+  EXPECT_NE(w2[0].find("air: speed_of_sound not given"), std::string::npos) << w2[0];
+  // Misspelt keys inside the aero blocks get the nearest known key, as everywhere in a rotor file.
+  const std::vector<std::string> w3 =
+      warnings_of(rotor() + aero + "air: {density: 1.0, speed_of_sound: 340}\ninflow: {model: uniform, harmonic: 4}\n");
+  ASSERT_EQ(w3.size(), 1u);
+  EXPECT_NE(w3[0].find("inflow.harmonic"), std::string::npos) << w3[0];
+  EXPECT_NE(w3[0].find("harmonics"), std::string::npos) << w3[0];
 }
 
 TEST(RotorFileStrict, JointValuesOfAClampedRootAreWarned) {
@@ -159,6 +177,57 @@ TEST(RotorFileStrict, ReferenceAxisMustRunFromTheRootToRadius) {
   // A swept tip ends at the distance sqrt(x^2 + y^2) = radius.
   const std::string swept = "  reference_axis: {x: [0.5, 8.0, 9.6], y: [0, 0, -2.8], z: [0, 0, 0]}\n";
   EXPECT_EQ(error_of(replaced(rotor(), "blade:\n", "blade:\n" + swept)), "");
+}
+
+}  // namespace
+}  // namespace cbm::rotor
+
+namespace cbm::rotor {
+namespace {
+
+// `gravity` (FORMATS.md section 7): [m/s^2], absent or 0 for none; negative or non-finite refused;
+// a value that is not Earth's is warned (units); without an aero block it is warned as unused.
+TEST(RotorFileGravity, IsReadCheckedAndWarned) {
+  const std::string aero = "aero:\n  chord: {r: [0, 1], m: [0.3, 0.3]}\n  airfoils:\n    - {r: 0.0, builtin: naca0012}\n"
+                           "air: {density: 1.225, speed_of_sound: 340.3}\ninflow: {model: uniform}\n";
+  const fs::path d = fs::temp_directory_path() / ("cbm_test_gravity_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  auto file = [&](const std::string& name, const std::string& text) {
+    std::ofstream(d / name) << text;
+    return d / name;
+  };
+  const std::string base = "name: g\nblades: 2\nradius: 10.0\nspeed: {rpm: 300}\nblade:\n" + std::string(
+      "  stations:\n"
+      "    - {r: 0, stiffness: [[1e9,0,0,0,0,0],[0,1e8,0,0,0,0],[0,0,1e8,0,0,0],[0,0,0,1e5,0,0],[0,0,0,0,1e5,0],"
+      "[0,0,0,0,0,1e6]], mass: [[10,0,0,0,0,0],[0,10,0,0,0,0],[0,0,10,0,0,0],[0,0,0,0.1,0,0],[0,0,0,0,0.01,0],"
+      "[0,0,0,0,0,0.09]]}\n"
+      "    - {r: 1, stiffness: [[1e9,0,0,0,0,0],[0,1e8,0,0,0,0],[0,0,1e8,0,0,0],[0,0,0,1e5,0,0],[0,0,0,0,1e5,0],"
+      "[0,0,0,0,0,1e6]], mass: [[10,0,0,0,0,0],[0,10,0,0,0,0],[0,0,10,0,0,0],[0,0,0,0.1,0,0],[0,0,0,0,0.01,0],"
+      "[0,0,0,0,0,0.09]]}\n");
+  const RotorFile ok = read_rotor_file(file("ok.yaml", base + aero + "gravity: 9.80665\n"));
+  ASSERT_TRUE(ok.aeroelastic);
+  EXPECT_EQ(ok.aeroelastic->gravity, 9.80665);
+  EXPECT_TRUE(ok.rotor.warnings.empty());
+  EXPECT_EQ(read_rotor_file(file("none.yaml", base + aero)).aeroelastic->gravity, 0.0);
+  const RotorFile cm = read_rotor_file(file("cm.yaml", base + aero + "gravity: 980.665\n"));
+  ASSERT_EQ(cm.rotor.warnings.size(), 1u);
+  EXPECT_NE(cm.rotor.warnings[0].find("gravity: 980.665 m/s^2 is not Earth's"), std::string::npos) << cm.rotor.warnings[0];
+  const RotorFile alone = read_rotor_file(file("alone.yaml", base + "gravity: 9.81\n"));
+  EXPECT_FALSE(alone.aeroelastic);
+  ASSERT_EQ(alone.rotor.warnings.size(), 1u);
+  EXPECT_NE(alone.rotor.warnings[0].find("only hover, flight and manoeuvres take the weight"), std::string::npos);
+  for (const char* bad : {"gravity: -9.81\n", "gravity: .nan\n", "gravity: heavy\n"}) {
+    const fs::path p = file("bad.yaml", base + aero + bad);
+    try {
+      read_rotor_file(p);
+      ADD_FAILURE() << bad;
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find(p.string() + ": gravity"), std::string::npos) << m;
+      EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+    }
+  }
+  fs::remove_all(d);
 }
 
 }  // namespace

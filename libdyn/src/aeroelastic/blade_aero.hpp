@@ -2,11 +2,13 @@
 // One blade of the rotor at one instant: its modal state -> lifting-line loads -> modal forces, its
 // share of the inflow forcing, and the aerodynamic resultants, with the derivatives the harmonic-
 // balance Newton needs. All blades are alike; blade k at azimuth psi + 2 pi k / N is blade 0 later.
+#include <cmath>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "aero_names.hpp"
+#include "coefficient_source.hpp"
 #include "cbm/dyn/beam_system.hpp"
 #include "cbm/dyn/blade_model.hpp"
 #include "modal_model.hpp"
@@ -46,7 +48,14 @@ struct BladeAero {
   const InflowModel* inflow = nullptr;
   AeroEnvironment env;     // V and shaft set per evaluation from Controls::shaft
   double thrust_scale = 1.0;  // rho pi R^2 (Omega R)^2 [N]
+  double gravity = 0.0;       // [m/s^2]; 0: no weight
 };
+
+/// Gravity in the rotating frame of a blade at azimuth psi [rad]: vertical in the flight frame, so
+/// g (sin a cos psi, -sin a sin psi, -cos a) with a the shaft angle (positive nose up) [m/s^2].
+inline Vector3d gravity_rotating(double g, double shaft, double psi) {
+  return g * Vector3d(std::sin(shaft) * std::cos(psi), -std::sin(shaft) * std::sin(psi), -std::cos(shaft));
+}
 
 struct InstantState {
   double psi = 0.0;        // blade azimuth [rad]
@@ -54,6 +63,8 @@ struct InstantState {
   Eigen::VectorXd deta;    // d eta / d psi
   Eigen::VectorXd x;       // inflow states
   Controls c;
+  /// Where the section coefficients come from (null: the static tables, quasi-steady).
+  const CoefficientSource* coefficients = nullptr;
 };
 
 struct InstantResult {
@@ -69,6 +80,10 @@ InstantResult evaluate(const BladeAero& b, const InstantState& s, bool jacobian)
 
 /// Per-station loads at one instant (for outputs: angle of attack, Mach, normal force, ...).
 std::vector<StationLoads> station_results(const BladeAero& b, const InstantState& s);
+
+/// Per-station flow at one instant (what the coefficients are looked up at, and the unsteady models'
+/// input).
+std::vector<aero::SectionFlow> station_flows(const BladeAero& b, const InstantState& s);
 
 /// Flow parameters of the inflow model for a condition: mu = V cos a_s / (Omega R), lambda_free =
 /// -V sin a_s / (Omega R).

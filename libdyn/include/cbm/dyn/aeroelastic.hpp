@@ -9,7 +9,9 @@
 // Conventions (FORMATS.md section 7): counterclockwise rotor, psi = 0 downstream; hub frame x
 // downstream, y toward psi = 90 deg, z up the shaft; rotating frame x radial, y toward the leading
 // edge, z up. Pitch theta(r, psi) = theta0 + twist(r) + theta1c cos psi + theta1s sin psi at the
-// pitch link's hub end. Gravity is not modelled (centrifugal loads dominate a rotor blade).
+// pitch link's hub end. Gravity (AeroelasticInputs::gravity) is vertical in the flight frame: in the
+// hub frame g (sin alpha_s, 0, -cos alpha_s) with alpha_s the shaft angle (along -z of the shaft in
+// hover), so a tilted shaft gives the blades a 1/rev in-plane weight component.
 #include <array>
 #include <filesystem>
 #include <string>
@@ -27,6 +29,7 @@ namespace cbm::dyn {
 /// 7): the rotor's aerodynamics (libaero's description).
 struct AeroelasticInputs {
   aero::RotorAero aero;  // lifting line, airfoils, air, inflow, rotation sense
+  double gravity = 0.0;  // acceleration of gravity [m/s^2]; 0: no gravity (the rotor file's `gravity`)
 };
 
 enum class PeriodicMethod { HarmonicBalance, TimeMarching };
@@ -49,6 +52,15 @@ struct AeroelasticOptions {
   int max_revolutions = 300;  // time marching
   double march_tolerance = 1e-7;  // time marching: change of the harmonics between revolutions
   int output_points = 72;     // azimuths of the output series (every 5 deg)
+  /// Unsteady airfoils (aero.unsteady): iterations of the periodic solution with the sections'
+  /// periodic response (the delta-airloads coupling), and the change of the coefficient increments
+  /// between two of them at which they have settled [-].
+  int unsteady_iterations = 40;
+  double unsteady_tolerance = 1e-5;
+  /// Azimuths of the sections' periodic response per revolution: at least this, a multiple of the
+  /// harmonic balance's grid and of the output azimuths; every station sub-steps to at most a quarter
+  /// semichord of travel between them.
+  int unsteady_points = 96;
   /// Where section loads are wanted besides r/R 0.1..0.9 (FlightResult::station_loads): normalised
   /// arc lengths along the blade axis (Station::r, 0 root .. 1 tip), e.g. the analysed sections
   /// for `cbm flight --strength`.
@@ -77,6 +89,10 @@ struct DiskData {
   std::vector<std::vector<double>> alpha_deg; // [azimuth][station] [deg]
   std::vector<std::vector<double>> mach;
   std::vector<std::vector<double>> m2cn;      // Mach^2 times the normal-force coefficient [-]
+  std::vector<std::vector<double>> m2cm;      // Mach^2 times the quarter-chord moment coefficient [-]
+  std::vector<std::vector<double>> m2cc;      // Mach^2 times the chord-force coefficient (toward the LE) [-]
+  /// Trailing-edge separation point f (1 attached) of the unsteady model; empty when quasi-steady.
+  std::vector<std::vector<double>> separation;
 };
 
 struct ModeSummary {
@@ -124,6 +140,9 @@ struct FlightResult {
   DiskData disk;
   std::vector<ModeSummary> modes;     // the rotating modes of the last linearisation
   int harmonics = 0, time_points = 0, inflow_states = 0;
+  aero::UnsteadyModel unsteady = aero::UnsteadyModel::QuasiSteady;
+  int unsteady_iterations = 0;     // solutions with the sections' periodic response (delta airloads)
+  double unsteady_change = 0.0;    // last change of the coefficient increments [-]
   double seconds = 0.0;               // wall time of the analysis [s]
 };
 
@@ -134,6 +153,10 @@ struct HoverPoint {
   RotorPerformance perf;
   double figure_of_merit = 0.0;  // CT^1.5 / sqrt(2) / CP [-]
   double tip_flap_m = 0.0, tip_lag_m = 0.0, tip_torsion_deg = 0.0;
+  /// The tip relative to the blade attachment (the section outboard of the pitch bearing, after the
+  /// hinge and bearing rotations), in that section's axes: elastic flap (up), lag (aft) [m] and twist
+  /// [deg], as the composite UH-60A study reports the tip response (FORMATS.md `tip_elastic`).
+  double tip_elastic_flap_m = 0.0, tip_elastic_lag_m = 0.0, tip_elastic_torsion_deg = 0.0;
   double coning_deg = 0.0;
   // Spanwise loading at the lifting-line stations.
   std::vector<double> r;          // r/R
