@@ -100,6 +100,10 @@ void add_hover(CLI::App& app) {
     const std::filesystem::path dir = output_dir(opt->outdir);
     dyn::write_hover_json(h, dir / "hover.json");
     dyn::write_hover_svgs(h, dir);
+    // vortex_wake inflow: the wake of the last point of the sweep.
+    const dyn::HoverPoint* wp = !h.points.empty() && h.points.back().wake ? &h.points.back() : nullptr;
+    if (wp) dyn::write_wake_files(*wp->wake, dir, fmt::format("{}: hover wake, collective {:.2f} deg, CT {:.5f}", rotor.name,
+                                                               wp->collective_deg, wp->perf.CT));
     std::cout << fmt::format("{}: hover, {} blades, {:g} rpm, solidity {:.4f}\n", rotor.name, rotor.blades, rotor.nominal_rpm, h.solidity);
     std::cout << fmt::format("  {:>8} {:>8} {:>9} {:>10} {:>7} {:>8} {:>9} {:>9} {:>10}\n", "theta0", "th75", "CT", "CP", "FM",
                              "lambda", "coning", "tip flap", "converged");
@@ -114,7 +118,13 @@ void add_hover(CLI::App& app) {
     if (const std::string s = summary(sections); !s.empty()) std::cout << s << '\n';
     std::cout << fmt::format("time: rotor file and sections {:.2f} s, hover {:.2f} s ({} points)\n", secs(t0, t1), h.seconds,
                              h.points.size());
-    std::cout << "wrote " << (dir / "hover.json").string() << ", hover_ct_cp.svg, hover_figure_of_merit.svg, hover_spanwise.svg\n";
+    if (wp)
+      std::cout << fmt::format("  wake: {} free {}, {} turns, {:g} deg; last point: {} updates, inflow change {:.2g}, geometry {:.2g} R, {}\n",
+                               "vortex_wake", wp->wake->geometry.free, wp->wake->geometry.turns,
+                               wp->wake->geometry.azimuth_step_deg, wp->wake->iterations, wp->wake->inflow_change,
+                               wp->wake->geometry_residual, wp->wake->converged ? "converged" : "NOT converged");
+    std::cout << "wrote " << (dir / "hover.json").string() << ", hover_ct_cp.svg, hover_figure_of_merit.svg, hover_spanwise.svg"
+              << (wp ? ", wake.json, wake_geometry.svg" : "") << '\n';
     if (bad) throw NumericalError(fmt::format("{}: hover: {} of {} points did not converge (see converged in hover.json)", opt->input,
                                               bad, h.points.size()));
   });
@@ -159,6 +169,7 @@ void add_flight(CLI::App& app) {
     const std::filesystem::path dir = output_dir(opt->outdir);
     dyn::write_flight_json(f, dir / "flight.json");
     dyn::write_flight_svgs(f, dir);
+    if (f.wake) dyn::write_wake_files(*f.wake, dir, fmt::format("{}: flight wake, mu {:.3f}", rotor.name, f.mu));
     std::cout << fmt::format("{}: forward flight, mu {:.4f} (V {:.1f} m/s), shaft {:.3f} deg, trim {}: {}\n", rotor.name, f.mu,
                              f.speed_mps, f.shaft_deg, dyn::to_string(f.trim_type),
                              f.converged ? fmt::format("converged in {} iterations", f.iterations)
@@ -179,8 +190,14 @@ void add_flight(CLI::App& app) {
     if (const std::string s = summary(sections); !s.empty()) std::cout << s << '\n';
     std::cout << fmt::format("time: rotor file and sections {:.2f} s, flight {:.2f} s ({} harmonics, {} azimuths, {} inflow states)\n",
                              secs(t0, t1), f.seconds, f.harmonics, f.time_points, f.inflow_states);
+    if (f.wake)
+      std::cout << fmt::format("  wake: free {}, {} turns, {:g} deg: {} updates, inflow change {:.2g}, geometry {:.2g} R, {} ({:.2f} s)\n",
+                               f.wake->geometry.free, f.wake->geometry.turns, f.wake->geometry.azimuth_step_deg, f.wake->iterations,
+                               f.wake->inflow_change, f.wake->geometry_residual, f.wake->converged ? "converged" : "NOT converged",
+                               f.wake->seconds);
     std::cout << "wrote " << (dir / "flight.json").string()
-              << ", flight_tip_response.svg, flight_section_loads.svg, flight_hub_loads.svg, flight_disk_alpha.svg, flight_disk_m2cn.svg\n";
+              << ", flight_tip_response.svg, flight_section_loads.svg, flight_hub_loads.svg, flight_disk_alpha.svg, flight_disk_m2cn.svg"
+              << (f.wake ? ", wake.json, wake_geometry.svg" : "") << '\n';
     if (opt->strength && f.converged) {
       const auto t2 = std::chrono::steady_clock::now();
       const BladeStrength bs = write_flight_strength(rotor, sections, f, dir, opt->jobs);

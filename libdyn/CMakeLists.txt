@@ -21,6 +21,7 @@ add_library(cbm_dyn
   src/aeroelastic/periodic.cpp
   src/aeroelastic/time_march.cpp
   src/aeroelastic/unsteady_sections.cpp
+  src/aeroelastic/wake_inflow.cpp
   # Airframe forced response (`cbm vibration`): FORMATS.md section 12, NASA TM 102794.
   src/airframe/airframe_model.cpp
   src/airframe/airframe_loads.cpp

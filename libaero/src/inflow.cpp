@@ -91,6 +91,7 @@ const char* to_string(InflowKind k) {
     case InflowKind::Linear: return "linear";
     case InflowKind::PittPeters: return "pitt_peters";
     case InflowKind::PetersHe: return "peters_he";
+    case InflowKind::VortexWake: return "vortex_wake";
   }
   return "unknown";
 }
@@ -107,6 +108,7 @@ InflowModel::InflowModel(const InflowSpec& spec, int blades) : spec_(spec), blad
       return;
     case InflowKind::Uniform:
     case InflowKind::Linear:
+    case InflowKind::VortexWake:  // its momentum part (the coupling adds the wake's field)
       mass_ = Eigen::MatrixXd::Zero(1, 1);
       return;
     case InflowKind::PittPeters:
@@ -155,7 +157,8 @@ int InflowModel::size() const {
   switch (spec_.kind) {
     case InflowKind::Prescribed: return 0;
     case InflowKind::Uniform:
-    case InflowKind::Linear: return 1;
+    case InflowKind::Linear:
+    case InflowKind::VortexWake: return 1;
     case InflowKind::PittPeters: return 3;
     case InflowKind::PetersHe: return static_cast<int>(index_.size());
   }
@@ -170,7 +173,8 @@ std::vector<std::string> InflowModel::state_names() const {
   switch (spec_.kind) {
     case InflowKind::Prescribed: return {};
     case InflowKind::Uniform:
-    case InflowKind::Linear: return {"lambda_0"};
+    case InflowKind::Linear:
+    case InflowKind::VortexWake: return {"lambda_0"};
     case InflowKind::PittPeters: return {"lambda_0", "lambda_s", "lambda_c"};
     case InflowKind::PetersHe: break;
   }
@@ -233,7 +237,8 @@ double InflowModel::induced(const Eigen::VectorXd& x, double rb, double psi, con
   check_position(rb, psi);
   switch (spec_.kind) {
     case InflowKind::Prescribed: return spec_.lambda_i;
-    case InflowKind::Uniform: return x(0);
+    case InflowKind::Uniform:
+    case InflowKind::VortexWake: return x(0);
     case InflowKind::Linear: {
       const FlowParameters p = flow_parameters(x, flow);
       const double kx = 4.0 / 3.0 * (p.X - 1.8 * flow.mu * p.VT), ky = -2.0 * flow.mu;
@@ -283,7 +288,8 @@ void InflowModel::add_load(double rb, double psi, double dCT, Eigen::VectorXd& t
   switch (spec_.kind) {
     case InflowKind::Prescribed: return;
     case InflowKind::Uniform:
-    case InflowKind::Linear: tau(0) += dCT; return;
+    case InflowKind::Linear:
+    case InflowKind::VortexWake: tau(0) += dCT; return;
     case InflowKind::PittPeters:
       tau(0) += dCT;
       tau(1) += dCT * rb * std::sin(psi);

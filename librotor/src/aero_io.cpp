@@ -160,7 +160,10 @@ struct Rd {
     else if (m == "linear" || m == "drees") s.kind = InflowKind::Linear;
     else if (m == "pitt_peters") s.kind = InflowKind::PittPeters;
     else if (m == "peters_he") s.kind = InflowKind::PetersHe;
-    else fail("inflow.model", fmt::format("unknown inflow model '{}' (prescribed, uniform, linear, pitt_peters, peters_he)", m));
+    else if (m == "vortex_wake") s.kind = InflowKind::VortexWake;
+    else
+      fail("inflow.model",
+           fmt::format("unknown inflow model '{}' (prescribed, uniform, linear, pitt_peters, peters_he, vortex_wake)", m));
     if (s.kind == InflowKind::Prescribed) s.lambda_i = required(n, "lambda_i", "inflow");
     else if (n["lambda_i"]) warn("inflow.lambda_i is used by model prescribed only (ignored)");
     if (n["harmonics"]) {
@@ -170,7 +173,29 @@ struct Rd {
       if (s.kind != InflowKind::PetersHe)
         warn("inflow.harmonics is used by model peters_he only (ignored)");
     }
+    if (s.kind != InflowKind::VortexWake)
+      for (const char* k : {"free", "turns", "azimuth_step_deg", "core_radius_chords"})
+        if (n[k]) warn(fmt::format("inflow.{} is used by model vortex_wake only (ignored)", k));
     return s;
+  }
+
+  /// The wake keys of `inflow: {model: vortex_wake, free, turns, azimuth_step_deg, core_radius_chords}`
+  /// (FORMATS.md section 7; absent keys take WakeSpec's defaults, FORMATS.md's example values). The
+  /// ranges are the wake's own (aero::validate, which names the key): checked here with the rotor's
+  /// blades and tip chord so that a bad file fails on reading, not in the middle of an analysis.
+  WakeSpec wake(const YAML::Node& n, int blades, double tip_chord_over_radius) const {
+    WakeSpec w;
+    if (n["free"]) w.free = boolean(n["free"], "inflow.free");
+    if (n["turns"]) {
+      const double t = number(n["turns"], "inflow.turns");
+      if (t != std::floor(t)) fail("inflow.turns", fmt::format("must be a whole number of revolutions, got {}", t));
+      if (t < 1 || t > kMaxTurns) fail("inflow.turns", fmt::format("must be in 1 .. {}, got {}", kMaxTurns, t));
+      w.turns = static_cast<int>(t);
+    }
+    w.azimuth_step_deg = number_or(n, "azimuth_step_deg", "inflow", w.azimuth_step_deg);
+    w.core_radius_chords = number_or(n, "core_radius_chords", "inflow", w.core_radius_chords);
+    validate(w, tip_chord_over_radius, blades, y.file());
+    return w;
   }
 
   /// A number, a list, or {from, to, steps}.
@@ -276,7 +301,7 @@ void declare_aero_keys(KeySchema& s) {
   s.add("aero.airfoils[]", {"r", "table", "builtin", "lift_slope", "cd0"});
   s.add_block("aero.airfoils[]", "dynamic_stall");  // read_dynamic_stall checks its own keys
   s.add("air", {"density", "speed_of_sound"});
-  s.add("inflow", {"model", "lambda_i", "harmonics"});
+  s.add("inflow", {"model", "lambda_i", "harmonics", "free", "turns", "azimuth_step_deg", "core_radius_chords"});
   s.add("hover", {"collective_deg", "ct"});
   for (const char* l : {"hover.collective_deg", "hover.ct"}) s.add(l, {"from", "to", "steps"});
   s.add("flight", {"mu", "speed", "shaft_deg", "trim"});
@@ -312,8 +337,14 @@ void read_aero_blocks(const YAML::Node& doc, const StrictYaml& y, const fs::path
   } else {
     rd.warn("air: not given: ISA sea level is used (density 1.225 kg/m^3, speed of sound 340.3 m/s)");
   }
-  if (doc["inflow"]) in.inflow = rd.inflow(doc["inflow"]);
-  else rd.warn("inflow: not given: uniform momentum inflow is used");
+  if (doc["inflow"]) {
+    in.inflow = rd.inflow(doc["inflow"]);
+    if (in.inflow.kind == InflowKind::VortexWake) {
+      const double R = out.rotor.blade.radius;
+      const std::vector<double>& rc = in.lifting_line.chord_m.r;
+      in.wake = rd.wake(doc["inflow"], out.rotor.blades, in.lifting_line.chord_m.at(rc.empty() ? 1.0 : rc.back()) / R);
+    }
+  } else rd.warn("inflow: not given: uniform momentum inflow is used");
   if (doc["hover"]) out.hover = rd.hover(doc["hover"]);
   if (doc["flight"]) out.flight = rd.flight(doc["flight"]);
   if (const YAML::Node r = doc["rotation"]) {

@@ -15,3 +15,6 @@ set_tests_properties(cli.vibration PROPERTIES TIMEOUT 300)
 # Pitching airfoil (issue 17): cbm airfoil, its models, outputs and bad input.
 add_test(NAME cli.airfoil COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_airfoil.sh $<TARGET_FILE:cbm> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.airfoil PROPERTIES TIMEOUT 120)
+# Vortex-wake inflow (issue 18): cbm hover / flight with inflow: vortex_wake, wake.json, bad wake keys.
+add_test(NAME cli.wake COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_wake.sh $<TARGET_FILE:cbm> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.wake PROPERTIES TIMEOUT 300)

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cbm/aero/wake_output.hpp"
 #include "cbm/dyn/aeroelastic.hpp"
 #include "cbm/error.hpp"
 
@@ -33,7 +34,23 @@ json loads_json(const LoadHarmonics& h, const char* frame) {
   return j;
 }
 
+/// The vortex-wake coupling's residuals (inflow: vortex_wake): how the outer iteration ended.
+json wake_report_json(const WakeCouplingReport& w) {
+  return {{"converged", w.converged}, {"iterations", w.iterations}, {"inflow_change", w.inflow_change},
+          {"circulation_change", w.circulation_change}, {"inflow_step", w.inflow_step},
+          {"geometry_residual_R", w.geometry_residual}, {"geometry_converged", w.geometry_converged},
+          {"periodic_residual", w.periodic_residual}, {"trim_residual", w.trim_residual},
+          {"mean_induced_inflow", w.mean_induced}, {"inflow_change_history", w.inflow_history},
+          {"geometry_residual_history_R", w.geometry_history}, {"free", w.geometry.free}, {"turns", w.geometry.turns},
+          {"azimuth_step_deg", w.geometry.azimuth_step_deg}, {"seconds", w.seconds}};
+}
+
 }  // namespace
+
+void write_wake_files(const WakeCouplingReport& w, const std::filesystem::path& dir, const std::string& title) {
+  write(aero::wake_json(w.geometry), dir / "wake.json");
+  aero::write_wake_svg(w.geometry, dir / "wake_geometry.svg", title);
+}
 
 std::string hover_json(const HoverResult& h, int indent) {
   json j;
@@ -52,6 +69,7 @@ std::string hover_json(const HoverResult& h, int indent) {
     e["tip_deflection"] = {{"flap_m", p.tip_flap_m}, {"lag_m", p.tip_lag_m}, {"torsion_deg", p.tip_torsion_deg}};
     e["tip_elastic"] = {{"flap_m", p.tip_elastic_flap_m}, {"lag_m", p.tip_elastic_lag_m}, {"torsion_deg", p.tip_elastic_torsion_deg}};
     e["spanwise"] = {{"r", p.r}, {"dCT_dr", p.dct_dr}, {"alpha_deg", p.alpha_deg}, {"inflow_ratio", p.inflow}};
+    if (p.wake) e["wake"] = wake_report_json(*p.wake);
     j["points"].push_back(e);
   }
   return j.dump(indent);
@@ -99,6 +117,7 @@ std::string flight_json(const FlightResult& f, int indent) {
   j["vibratory"] = {{std::to_string(f.blades) + "P", vib}};
   j["modes"] = json::array();
   for (const ModeSummary& m : f.modes) j["modes"].push_back({{"kind", to_string(m.kind)}, {"order", m.order}, {"per_rev", m.per_rev}});
+  if (f.wake) j["wake"] = wake_report_json(*f.wake);
   j["model"] = {{"harmonics", f.harmonics}, {"time_points", f.time_points}, {"inflow_states", f.inflow_states},
                 {"seconds", f.seconds}};
   return j.dump(indent);

@@ -140,6 +140,8 @@ AeroSetup::AeroSetup(const RotorModel& rotor, const AeroelasticInputs& in, const
   env.speed_of_sound = aero->air.speed_of_sound;
   env.blades = rotor.blades;
   env.tip_loss = aero->lifting_line.tip_loss;
+  wake = make_wake_coupling(rotor, in.aero, omega);
+  if (wake) env.tip_loss = TipLoss::None;  // the wake's trailed vorticity is the tip loss
   env.airfoils = &aero->lifting_line.airfoils;
   const double OR = omega * blade.radius;
   thrust_scale = env.density * std::numbers::pi * blade.radius * blade.radius * OR * OR;
@@ -199,6 +201,7 @@ std::unique_ptr<Linearised> linearise(const AeroSetup& su, const AeroelasticOpti
   l->aero.at = &l->at;
   l->aero.stations = &l->stations;
   l->aero.inflow = &su.inflow;
+  if (su.wake) l->aero.inflow_field = su.wake->field();
   l->aero.env = su.env;
   l->aero.env.V = V;
   l->aero.thrust_scale = su.thrust_scale;
@@ -362,6 +365,14 @@ Solved solve_condition(const AeroSetup& su, const AeroelasticOptions& opt, const
     return s1;
   };
   for (int k = 0; k < opt.relinearisations && s.converged; ++k) s = relinearise(s);
+  if (su.wake && s.converged) {
+    // The wake's outer iteration (wake_inflow.hpp), then once more about the mean loads with its field.
+    s = su.wake->couple(*out.problem, s);
+    if (opt.relinearisations > 0 && s.converged) {
+      s = relinearise(s);  // replaces out.problem: not in the same expression as its use
+      s = su.wake->couple(*out.problem, s, true);
+    }
+  }
   if (us && us->active() && s.converged) {
     // The unsteady sections on the quasi-steady linearisation, then once more about the mean loads
     // with them (the increments carry over and settle in a few iterations).
@@ -399,7 +410,7 @@ RotorPerformance performance(const AeroSetup& su, const PeriodicProblem& pb, con
   p.CP = p.CQ;
   const RotorFlow flow = rotor_flow(pb.blade().env, s.c.shaft);
   const Eigen::VectorXd x = s.X.col(0);
-  p.induced_ratio = su.inflow.mean_induced(x, flow);
+  p.induced_ratio = su.wake ? su.wake->report().mean_induced : su.inflow.mean_induced(x, flow);
   p.inflow_ratio = flow.lambda_free + p.induced_ratio;
   return p;
 }
@@ -480,6 +491,7 @@ HoverResult analyse_hover(const RotorModel& rotor, const AeroelasticInputs& in, 
     auto sv = std::make_unique<Solved>(solve_condition(su, opt, trim, po, c, 0.0, ct_guess, prev.get()));
     HoverPoint p;
     p.converged = sv->sol.converged;
+    if (su.wake) p.wake = su.wake->report(), p.converged = p.converged && p.wake->converged;
     p.collective_deg = sv->sol.c.theta0 / kDeg;
     const double tw75 = in.aero.lifting_line.twist_deg.empty() ? 0.0 : in.aero.lifting_line.twist_deg.at(0.75);
     p.theta75_deg = p.collective_deg + tw75;
@@ -502,7 +514,7 @@ HoverResult analyse_hover(const RotorModel& rotor, const AeroelasticInputs& in, 
       p.r.push_back(a.r);
       p.dct_dr.push_back(rotor.blades * sl[k].force.z() * su.blade.radius / su.thrust_scale);
       p.alpha_deg.push_back(sl[k].alpha / kDeg);
-      p.inflow.push_back(su.inflow.induced(st.x, a.r, 0.0, flow));
+      p.inflow.push_back(su.inflow.induced(st.x, a.r, 0.0, flow) + (su.wake ? su.wake->field()->at(0.0, k) : 0.0));
     }
     out.points.push_back(std::move(p));
     prev = std::move(sv);
@@ -528,7 +540,8 @@ FlightResult analyse_flight(const RotorModel& rotor, const AeroelasticInputs& in
   // The flight speed: given, or from mu at the given shaft angle (held while a propulsive trim moves
   // the shaft).
   const double V = spec.speed ? *spec.speed : spec.mu.value_or(0.0) * OR / std::cos(shaft0);
-  const PeriodicOptions po = periodic_options(opt, rotor.blades, false);
+  PeriodicOptions po = periodic_options(opt, rotor.blades, false);
+  if (su.wake && opt.time_points == 0) po.samples = wake_grid_points(in.aero.wake, rotor.blades, po.harmonics);
 
   TrimProblem trim;
   trim.type = spec.trim.type;
@@ -568,6 +581,7 @@ FlightResult analyse_flight(const RotorModel& rotor, const AeroelasticInputs& in
     points = response_points(opt, PeriodicProblem::grid_points(po, N, su.inflow), 1);
     sv = solve_condition(su, opt, trim, po, c, V, ct_guess, nullptr, &us, points);
   } else {
+    if (su.wake) throw InputError(rotor.name, "--method time_marching", "is not coupled to the vortex_wake inflow (use harmonic_balance)");
     if (spec.trim.type != TrimType::None)
       throw InputError(rotor.name, "--method time_marching", "checks a given set of controls only (trim type none)");
     TimeMarchOptions to;
@@ -612,6 +626,7 @@ FlightResult analyse_flight(const RotorModel& rotor, const AeroelasticInputs& in
   out.unsteady = us.model();
   out.unsteady_iterations = sv.unsteady.iterations;
   out.unsteady_change = sv.unsteady.change;
+  if (su.wake) out.wake = su.wake->report(), out.converged = out.converged && out.wake->converged;
   if (us.active() && opt.method == PeriodicMethod::HarmonicBalance) out.converged = out.converged && sv.unsteady.settled;
   // The sections' periodic response to the solution at the output azimuths (every K-th of its grid).
   UnsteadySections::Periodic response;

@@ -123,7 +123,8 @@ StationOut outputs(const StationLoads& l, double thrust_per_length) {
 
 struct Local {
   StationKinematics k;
-  double lambda_i = 0.0;
+  double lambda_i = 0.0;      // the model's and the frozen field's
+  double lambda_model = 0.0;  // the inflow model's alone (its derivative in x)
   StationPosition pos;
 };
 
@@ -174,7 +175,8 @@ InstantResult evaluate(const BladeAero& b, const InstantState& s, bool jacobian)
     L.pos = station_position(st, L.k, env.radius);
     L.pos.rb = std::min(L.pos.rb, 1.0);
     const double psi_p = s.psi + L.pos.dpsi;
-    L.lambda_i = b.inflow->induced(s.x, L.pos.rb, psi_p, flow);
+    L.lambda_model = b.inflow->induced(s.x, L.pos.rb, psi_p, flow);
+    L.lambda_i = L.lambda_model + (b.inflow_field ? b.inflow_field->at(s.psi, i) : 0.0);
     const aero::SectionFlow fl = aero::section_flow(st, L.k, L.lambda_i, s.psi, env);
     const AirfoilCoefficients quasi = aero::coefficients(*env.airfoils, st.r, fl.alpha, fl.mach);
     const AirfoilCoefficients coef = s.coefficients ? s.coefficients->at(i, fl, quasi) : quasi;
@@ -213,7 +215,7 @@ InstantResult evaluate(const BladeAero& b, const InstantState& s, bool jacobian)
       Eigen::VectorXd xp = s.x;
       const double h = 1e-7 * std::max(1.0, std::abs(s.x(c)));
       xp(c) += h;
-      gx(c) = (b.inflow->induced(xp, L.pos.rb, psi_p, flow) - L.lambda_i) / h;
+      gx(c) = (b.inflow->induced(xp, L.pos.rb, psi_p, flow) - L.lambda_model) / h;
     }
     const Eigen::Matrix<double, 6, 6> Qp = st.ds * Y.block<6, 6>(0, 0), Qv = st.ds * W * Y.block<6, 6>(0, 6);
     const Eigen::MatrixXd GQp = G.transpose() * Qp, GQv = G.transpose() * Qv;
@@ -252,7 +254,9 @@ std::vector<aero::SectionFlow> station_flows(const BladeAero& b, const InstantSt
     const StationKinematics k{pos.head<3>(), pos.tail<3>(), vel.head<3>(), vel.tail<3>()};
     StationPosition p = station_position(stations[i], k, env.radius);
     p.rb = std::min(p.rb, 1.0);
-    out.push_back(aero::section_flow(stations[i], k, b.inflow->induced(s.x, p.rb, s.psi + p.dpsi, flow), s.psi, env));
+    double lambda_i = b.inflow->induced(s.x, p.rb, s.psi + p.dpsi, flow);
+    if (b.inflow_field) lambda_i += b.inflow_field->at(s.psi, i);
+    out.push_back(aero::section_flow(stations[i], k, lambda_i, s.psi, env));
   }
   return out;
 }

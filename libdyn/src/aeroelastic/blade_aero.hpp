@@ -11,6 +11,7 @@
 #include "coefficient_source.hpp"
 #include "cbm/dyn/beam_system.hpp"
 #include "cbm/dyn/blade_model.hpp"
+#include "inflow_field.hpp"
 #include "modal_model.hpp"
 
 namespace cbm::dyn::detail {
@@ -46,6 +47,9 @@ struct BladeAero {
   const StationModes* at = nullptr;
   const std::vector<AeroStation>* stations = nullptr;
   const InflowModel* inflow = nullptr;
+  /// Added to the inflow model's lambda_i per station and azimuth (the vortex wake's frozen field,
+  /// wake_inflow.hpp); null or empty: nothing.
+  const InflowField* inflow_field = nullptr;
   AeroEnvironment env;     // V and shaft set per evaluation from Controls::shaft
   double thrust_scale = 1.0;  // rho pi R^2 (Omega R)^2 [N]
   double gravity = 0.0;       // [m/s^2]; 0: no weight

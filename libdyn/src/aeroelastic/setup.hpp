@@ -1,9 +1,11 @@
 #pragma once
 // The parts of a rotor's aeroelastic model that do not change with the flight condition.
+#include <memory>
 #include <vector>
 
 #include "blade_aero.hpp"
 #include "cbm/dyn/aeroelastic.hpp"
+#include "wake_inflow.hpp"
 
 namespace cbm::dyn::detail {
 
@@ -18,6 +20,9 @@ struct AeroSetup {
   double omega = 0.0;         // [rad/s]
   BladeModel blade;           // with its pitch bearing (the collective is built in per linearisation)
   InflowModel inflow;
+  /// inflow: vortex_wake: the wake and its frozen field (null for the other models); shared so that the
+  /// const set-up's wake still moves between conditions.
+  std::shared_ptr<WakeCoupling> wake;
   AeroEnvironment env;        // V and shaft per condition
   double thrust_scale = 1.0;  // rho pi R^2 (Omega R)^2 [N]
   double flap_span = 1.0;     // R - e [m]

@@ -35,7 +35,11 @@
 
 namespace cbm::aero {
 
-enum class InflowKind { Prescribed, Uniform, Linear, PittPeters, PetersHe };
+/// VortexWake: the tip-vortex wake (cbm/aero/vortex_wake.hpp). As an InflowModel it is its momentum part,
+/// the uniform inflow lambda_0 of Uniform (one state, the same equations): the coupling (libdyn
+/// wake_inflow.hpp) adds the wake's induced field less lambda_0, frozen per outer iteration, so that the
+/// periodic Newton keeps momentum theory's stiffness of the inflow against the thrust.
+enum class InflowKind { Prescribed, Uniform, Linear, PittPeters, PetersHe, VortexWake };
 const char* to_string(InflowKind k);
 
 struct InflowSpec {

@@ -8,6 +8,7 @@
 #include "cbm/aero/airfoil.hpp"
 #include "cbm/aero/inflow.hpp"
 #include "cbm/aero/unsteady.hpp"
+#include "cbm/aero/vortex_wake.hpp"
 
 namespace cbm::aero {
 
@@ -54,6 +55,8 @@ struct RotorAero {
   AeroSpec lifting_line;  // the `aero` block: chord, twist, pitch axis, airfoils, tip loss
   AirSpec air;
   InflowSpec inflow;
+  /// The wake of `inflow: {model: vortex_wake, ...}` (inflow.kind VortexWake; ignored otherwise).
+  WakeSpec wake;
   /// Clockwise rotor (`rotation: clockwise`): solved as its counterclockwise mirror image, lateral
   /// quantities mirrored on output.
   bool clockwise = false;

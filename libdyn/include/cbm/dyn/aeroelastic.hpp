@@ -14,6 +14,7 @@
 // hover), so a tilted shaft gives the blades a 1/rev in-plane weight component.
 #include <array>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -108,6 +109,29 @@ struct RotorPerformance {
   double induced_ratio = 0.0;                   // mean induced part [-]
 };
 
+/// How the vortex-wake coupling ended (inflow: vortex_wake; wake_inflow.hpp): the outer iteration of
+/// periodic solution with the wake's induced field frozen -> bound circulation -> wake update, until the
+/// periodic solution, the trim, the induced inflow and the wake geometry have converged together.
+struct WakeCouplingReport {
+  bool converged = false;          // all four below their tolerances at the end
+  int iterations = 0;              // outer iterations (wake updates) [-]
+  double inflow_change = 0.0;      // largest change of the wake's lambda_i at the lifting line, last update [-]
+  double circulation_change = 0.0; // the last update's change of the circulation over its peak [-]
+  double inflow_step = 0.0;        // largest change of the inflow the last frozen wake asked for [-]
+  double geometry_residual = 0.0;  // the free wake's last relaxation residual (RMS marker change) [R]
+  bool geometry_converged = true;  // the last update's relaxation met the wake's tolerance
+  double periodic_residual = 0.0;  // scaled residual of the periodic solution at the end [-]
+  double trim_residual = 0.0;      // largest scaled trim residual at the end [-]
+  double mean_induced = 0.0;       // area-weighted mean of the wake's lambda_i over the lifting span [-]
+  std::vector<double> inflow_history, geometry_history;  // per outer iteration [-], [R]
+  /// The wake's lambda_i (positive down) at blade 0's stations r on the periodic solution's azimuths
+  /// psi_j = 2 pi j / rows (one row in hover) [-].
+  std::vector<double> r;
+  std::vector<std::vector<double>> lambda;
+  aero::WakeGeometry geometry;     // the wake of the last update (wake.json, wake_geometry.svg)
+  double seconds = 0.0;            // wall time of the wake updates [s]
+};
+
 struct FlightResult {
   std::string rotor;
   int blades = 0;
@@ -143,6 +167,7 @@ struct FlightResult {
   aero::UnsteadyModel unsteady = aero::UnsteadyModel::QuasiSteady;
   int unsteady_iterations = 0;     // solutions with the sections' periodic response (delta airloads)
   double unsteady_change = 0.0;    // last change of the coefficient increments [-]
+  std::optional<WakeCouplingReport> wake;  // inflow: vortex_wake
   double seconds = 0.0;               // wall time of the analysis [s]
 };
 
@@ -163,6 +188,7 @@ struct HoverPoint {
   std::vector<double> dct_dr;     // d CT / d(r/R) [-]
   std::vector<double> alpha_deg;  // angle of attack [deg]
   std::vector<double> inflow;     // total inflow ratio lambda [-]
+  std::optional<WakeCouplingReport> wake;  // inflow: vortex_wake
 };
 
 struct HoverResult {
@@ -196,5 +222,7 @@ std::string flight_json(const FlightResult& f, int indent = 1);
 /// section loads, hub-load harmonics, disk plots of angle of attack and M^2 cn).
 void write_hover_svgs(const HoverResult& h, const std::filesystem::path& dir);
 void write_flight_svgs(const FlightResult& f, const std::filesystem::path& dir);
+/// With vortex_wake inflow (FORMATS.md section 7): DIR/wake.json and DIR/wake_geometry.svg of a report.
+void write_wake_files(const WakeCouplingReport& w, const std::filesystem::path& dir, const std::string& title);
 
 }  // namespace cbm::dyn

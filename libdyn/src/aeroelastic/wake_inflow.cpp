@@ -1,0 +1,250 @@
+// The outer iteration of the vortex-wake inflow (wake_inflow.hpp).
+#include "wake_inflow.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cmath>
+#include <numbers>
+
+#include <Eigen/LU>
+
+#include "cbm/error.hpp"
+
+namespace cbm::dyn::detail {
+
+namespace {
+constexpr double kMinDamping = 1.0 / 64;  // least fraction of the frozen-wake Newton step taken [-]
+}  // namespace
+
+WakeCoupling::WakeCoupling(const aero::WakeSpec& spec, const aero::WakeRotor& rotor, double root, std::string source,
+                           WakeCouplingOptions options)
+    : wake_(spec, rotor, std::move(source)), root_(root), opt_(options) {}
+
+Eigen::MatrixXd WakeCoupling::circulation(const PeriodicProblem& pb, const PeriodicSolution& s, int rows) {
+  const BladeAero& b = pb.blade();
+  const std::vector<AeroStation>& st = *b.stations;
+  const double OR = b.env.omega * b.env.radius;
+  Eigen::MatrixXd g(rows, static_cast<Eigen::Index>(st.size()));
+  for (int j = 0; j < rows; ++j) {
+    const std::vector<StationLoads> l = station_results(b, pb.instant(s, j));
+    for (std::size_t i = 0; i < st.size(); ++i) {
+      // Kutta-Joukowski on the section's lift: L' = rho U Gamma = q c cl, U = sqrt(2 q / rho).
+      const double U = std::sqrt(2.0 * l[i].dynamic_pressure / b.env.density);
+      g(j, static_cast<Eigen::Index>(i)) = 0.5 * U * st[i].chord * l[i].coef.cl * l[i].tip_loss / (OR * b.env.radius);
+    }
+  }
+  return g;
+}
+
+double WakeCoupling::thrust_coefficient(const PeriodicProblem& pb, const PeriodicSolution& s, int rows) {
+  const BladeAero& b = pb.blade();
+  const std::vector<AeroStation>& st = *b.stations;
+  double ct = 0.0;
+  for (int j = 0; j < rows; ++j) {
+    const std::vector<StationLoads> l = station_results(b, pb.instant(s, j));
+    for (std::size_t i = 0; i < st.size(); ++i) ct += pb.blades() * l[i].force.z() * st[i].ds / b.thrust_scale;
+  }
+  return ct / rows;
+}
+
+PeriodicSolution WakeCoupling::couple(const PeriodicProblem& pb, PeriodicSolution s, bool more) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const BladeAero& b = pb.blade();
+  const std::vector<AeroStation>& st = *b.stations;
+  const auto ns = static_cast<Eigen::Index>(st.size());
+  // The axisymmetric hover (blade harmonics 0 only) has one wake time slice: every blade a rotated copy.
+  const bool axisymmetric = pb.basis().harmonics().back() == 0;
+  const int nt = pb.basis().samples();
+  const int rows = axisymmetric ? 1 : nt;
+  const Eigen::Index n = rows * ns;
+  aero::LiftingLine line;
+  for (const AeroStation& a : st) line.r.push_back(a.r);
+  line.root = std::min(root_, line.r.front() * (1.0 - 1e-9));
+  line.tip = 1.0;
+  double span_weight = 0.0;
+  for (const AeroStation& a : st) span_weight += a.r * a.ds;
+  if (field_.lambda.size() != static_cast<std::size_t>(rows))
+    field_.lambda.assign(static_cast<std::size_t>(rows), std::vector<double>(st.size(), 0.0));
+  auto flat = [&](const Eigen::MatrixXd& m) { return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(Eigen::MatrixXd(m.transpose()).data(), n)); };
+  auto set_field = [&](const Eigen::VectorXd& f) {
+    for (int j = 0; j < rows; ++j)
+      for (Eigen::Index i = 0; i < ns; ++i) field_.lambda[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)] = f(j * ns + i);
+  };
+
+  WakeCouplingReport rep;
+  if (more) {  // the same condition once more (after a relinearisation): the history goes on
+    rep.iterations = report_.iterations;
+    rep.inflow_history = report_.inflow_history;
+    rep.geometry_history = report_.geometry_history;
+    rep.seconds = report_.seconds;
+  }
+  const int done = rep.iterations;
+  const double seconds_before = rep.seconds;
+  rep.geometry_converged = false;
+  double damping = opt_.relaxation, last_proposed = INFINITY;
+  for (int it = 0; it < opt_.max_iterations && s.converged; ++it) {
+    const Eigen::MatrixXd g_now = circulation(pb, s, rows);
+    line.gamma = {g_now};
+    const RotorFlow flow = rotor_flow(b.env, s.c.shaft);
+    const aero::WakeInflow& w = wake_.update(line, flow);
+    const Eigen::VectorXd l_w = flat(w.lambda_i.at(0)), g0 = flat(g_now);
+    // The inflow model's part at the stations, held through the frozen-wake solve.
+    Eigen::VectorXd l_model(n);
+    for (int j = 0; j < rows; ++j) {
+      const InstantState in = pb.instant(s, j);
+      for (Eigen::Index i = 0; i < ns; ++i) l_model(j * ns + i) = b.inflow->induced(in.x, st[static_cast<std::size_t>(i)].r, in.psi, flow);
+    }
+    // With the wake frozen (geometry and roll-up) the inflow is linear in the circulation, lambda = l_w +
+    // C (g - g0) (lambda_influence). Circulation and inflow solved together by Newton with the blade's
+    // motion held, as the wake tests' lifting line does: the plain substitution diverges, the trailed
+    // vorticity next to each station answering its own change of circulation (a Cauchy kernel, whose
+    // gain grows with the spanwise resolution). Jacobian I - D C with D = d Gamma / d lambda of each
+    // station (a difference), its azimuth blocks (the trailed vorticity's coupling along the blade; with
+    // the whole matrix the iteration does no better at mu 0.3 on 32 azimuths).
+    const Eigen::MatrixXd C = wake_.lambda_influence();
+    const std::vector<std::vector<double>> field_old = field_.lambda;  // what s was solved with
+    Eigen::VectorXd g = g0;
+    constexpr double kStep = 1e-7;       // difference step of d Gamma / d lambda [-]
+    constexpr int kNewton = 30;
+    constexpr double kNewtonTol = 1e-12; // Newton step / peak circulation [-]
+    // The residual g - Gamma(lambda(g)) and the stations' d Gamma / d lambda at g.
+    auto residual = [&](const Eigen::VectorXd& gg, Eigen::VectorXd* d) {
+      const Eigen::VectorXd f = l_w + C * (gg - g0) - l_model;
+      set_field(f);
+      const Eigen::VectorXd gf = flat(circulation(pb, s, rows));
+      if (d) {
+        set_field((f.array() + kStep).matrix());
+        *d = (flat(circulation(pb, s, rows)) - gf) / kStep;
+      }
+      return Eigen::VectorXd(gg - gf);
+    };
+    Eigen::VectorXd d(n);
+    Eigen::VectorXd r = residual(g, &d);
+    for (int k = 0; k < kNewton; ++k) {
+      Eigen::VectorXd step(n);
+      for (int j = 0; j < rows; ++j) {
+        const Eigen::MatrixXd J = Eigen::MatrixXd::Identity(ns, ns) - d.segment(j * ns, ns).asDiagonal() * C.block(j * ns, j * ns, ns, ns);
+        step.segment(j * ns, ns) = J.partialPivLu().solve(-r.segment(j * ns, ns));
+      }
+      // Backtracking: the azimuth blocks leave out the coupling between azimuths (the shed vorticity and
+      // the other blades), so a full step can overshoot where the wake passes close to the blade.
+      double a = 1.0;
+      Eigen::VectorXd g1 = g + step, d1(n), r1 = residual(g1, &d1);
+      for (int h = 0; h < 8 && !(r1.cwiseAbs().maxCoeff() < r.cwiseAbs().maxCoeff()); ++h) {
+        a *= 0.5;
+        g1 = g + a * step;
+        r1 = residual(g1, &d1);
+      }
+      if (!(r1.cwiseAbs().maxCoeff() < r.cwiseAbs().maxCoeff())) break;  // no way down: keep the best
+      g = g1, r = r1, d = d1;
+      if (a * step.cwiseAbs().maxCoeff() < kNewtonTol * g.cwiseAbs().maxCoeff()) break;
+    }
+    // The frozen wake's solution lambda* (its own circulation g*), and part of the way to it from the
+    // inflow the solution was solved with: a step in the inflow, so that circulation and inflow stay
+    // consistent (a partial step in the circulation is not: the near wake's large influence turns it into
+    // an overshoot of the inflow). The fraction starts at `relaxation` and halves whenever the proposed
+    // change grows (the tip vortex's release point moves with the loading near the tip, and with it the
+    // next update's blade-vortex passage: a two-cycle undamped).
+    const Eigen::VectorXd lam_star = l_w + C * (g - g0);
+    Eigen::VectorXd f_old(n);
+    for (int j = 0; j < rows; ++j)
+      for (Eigen::Index i = 0; i < ns; ++i) f_old(j * ns + i) = field_old[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)];
+    const Eigen::VectorXd total_old = l_model + f_old;
+    const double proposed = (lam_star - total_old).cwiseAbs().maxCoeff();
+    if (proposed > last_proposed) damping = std::max(kMinDamping, 0.5 * damping);
+    last_proposed = proposed;
+    const double gamma_change = (g - g0).cwiseAbs().maxCoeff() / std::max(1e-30, g.cwiseAbs().maxCoeff());
+    const Eigen::MatrixXd& lw = w.lambda_i.at(0);
+    const double change = last_lambda_.rows() == rows && last_lambda_.cols() == ns ? (lw - last_lambda_).cwiseAbs().maxCoeff()
+                                                                                  : INFINITY;
+    last_lambda_ = lw;
+    // The step, and a quarter of it again while the periodic solution fails with it (a blade-vortex
+    // passage that the new inflow moves onto the blade can leave Newton no way down).
+    constexpr int kBackoffs = 4;
+    Eigen::VectorXd lam;
+    PeriodicSolution next;
+    for (int back = 0;; ++back) {
+      lam = total_old + damping * (lam_star - total_old);
+      // The inflow model's state for the thrust of this inflow: the periodic solution will move the
+      // model's part there, so the field is taken relative to it (relative to the old state the thrust's
+      // change would be counted twice, once by the wake, once by momentum theory: a two-cycle that grows).
+      set_field(lam - l_model);
+      const Eigen::VectorXd x_new = b.inflow->initial_state(thrust_coefficient(pb, s, rows), flow);
+      Eigen::VectorXd f_new(n);
+      for (int j = 0; j < rows; ++j) {
+        const double psi = pb.basis().psi(j);
+        for (Eigen::Index i = 0; i < ns; ++i)
+          f_new(j * ns + i) = lam(j * ns + i) - b.inflow->induced(x_new, st[static_cast<std::size_t>(i)].r, psi, flow);
+      }
+      set_field(f_new);
+      next = pb.solve(s, true);
+      if (std::getenv("CBM_WAKE_DEBUG"))
+        std::fprintf(stderr, "wake it %d: ct %.5f, inflow step %.3g x %.3g, change %.3g, gamma change %.3g, geometry %.3g R; "
+                     "periodic %s in %d (residual %.2g)\n", it, w.ct, proposed, damping, change, gamma_change,
+                     w.residuals.geometry, next.converged ? "converged" : "FAILED", next.iterations, next.residual);
+      if (next.converged || back == kBackoffs) break;
+      damping = std::max(kMinDamping * kMinDamping, 0.25 * damping);
+    }
+    s = next;
+    double mean = 0.0;
+    for (int j = 0; j < rows; ++j)
+      for (Eigen::Index i = 0; i < ns; ++i) mean += lam(j * ns + i) * st[static_cast<std::size_t>(i)].r * st[static_cast<std::size_t>(i)].ds;
+    rep.mean_induced = mean / (span_weight * rows);
+    rep.iterations = done + it + 1;
+    rep.inflow_change = change;
+    rep.inflow_step = proposed;
+    rep.circulation_change = gamma_change;
+    rep.geometry_residual = w.residuals.geometry;
+    rep.geometry_converged = w.residuals.converged;
+    rep.inflow_history.push_back(proposed);
+    rep.geometry_history.push_back(w.residuals.geometry);
+    rep.periodic_residual = s.residual;
+    rep.trim_residual = s.trim_residual;
+    if (s.converged && proposed <= opt_.tolerance && w.residuals.converged) {
+      rep.converged = true;
+      break;
+    }
+  }
+  rep.geometry = wake_.geometry();
+  rep.r = line.r;
+  for (Eigen::Index j = 0; j < last_lambda_.rows(); ++j) {
+    rep.lambda.emplace_back();
+    for (Eigen::Index i = 0; i < last_lambda_.cols(); ++i) rep.lambda.back().push_back(last_lambda_(j, i));
+  }
+  rep.seconds = seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  report_ = std::move(rep);
+  return s;
+}
+
+}  // namespace cbm::dyn::detail
+
+namespace cbm::dyn::detail {
+
+namespace {
+constexpr double kAirViscosity = 1.789e-5;  // dynamic viscosity of air at ISA sea level [Pa s] (ISA 1975)
+}  // namespace
+
+int wake_grid_points(const aero::WakeSpec& spec, int blades, int harmonics) {
+  int n = static_cast<int>(std::lround(360.0 / spec.azimuth_step_deg));
+  if (n % blades != 0) return 0;
+  while (n < 3 * harmonics + 1) n *= 2;
+  return n;
+}
+
+std::shared_ptr<WakeCoupling> make_wake_coupling(const RotorModel& rotor, const RotorAero& aero, double omega) {
+  if (aero.inflow.kind != InflowKind::VortexWake) return nullptr;
+  const double R = rotor.blade.radius;
+  aero::WakeRotor wr;
+  wr.blades = rotor.blades;
+  wr.radius_m = R;
+  wr.tip_chord_m = aero.lifting_line.chord_m.at(1.0);
+  wr.tip_speed_m_s = omega * R;
+  wr.kinematic_viscosity_m2_s = kAirViscosity / aero.air.density;
+  const double root = std::max(aero.lifting_line.root_cutout, rotor.blade.hub_radius / R);
+  const SpanTable& tw = aero.lifting_line.twist_deg;
+  wr.twist_deg = tw.empty() ? 0.0 : tw.at(1.0) - tw.at(root);
+  return std::make_shared<WakeCoupling>(aero.wake, wr, root, rotor.name);
+}
+
+}  // namespace cbm::dyn::detail

@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# `cbm hover` and `cbm flight` with `inflow: {model: vortex_wake, ...}` (FORMATS.md section 7, issue 18):
+# wake.json and wake_geometry.svg beside hover.json / flight.json, the wake's residuals in the JSON, the
+# defaults of FORMATS.md, and bad wake keys (one line naming the file and the key, non-zero exit).
+set -u
+cbm=$1
+src=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail=0
+pass=0
+check() {  # check NAME CONDITION...
+  local name=$1
+  shift
+  if "$@"; then pass=$((pass + 1)); else echo "FAILED: $name"; fail=$((fail + 1)); fi
+}
+json() {  # json FILE EXPRESSION: prints the value of a Python expression over the document d
+  /usr/bin/python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print($2)" "$1"
+}
+
+# Hover with the defaults (free, 4 turns, 10 deg, core 0.1 chords).
+sed 's/^inflow: .*/inflow: {model: vortex_wake}/' "$src/examples/rotors/caradonna_tung_hover.yaml" > "$tmp/ct.yaml"
+"$cbm" hover "$tmp/ct.yaml" --collective 8 -o "$tmp/h" > "$tmp/stdout" 2> "$tmp/stderr"
+check "wake hover exits 0" test $? -eq 0
+check "wake hover: no warnings" test ! -s "$tmp/stderr"
+for f in hover.json wake.json wake_geometry.svg; do check "wake hover wrote $f" test -s "$tmp/h/$f"; done
+check "wake.json: one tip vortex per blade" test "$(json "$tmp/h/wake.json" "len(d['blades'])")" -eq 2
+check "wake.json: FORMATS keys" test "$(json "$tmp/h/wake.json" "int('points' in d['blades'][0] and 'core_radius_m' in d)")" -eq 1
+check "wake.json: defaults (free, 4 turns, 10 deg)" \
+  test "$(json "$tmp/h/wake.json" "int(d['free'] and d['turns'] == 4 and d['azimuth_step_deg'] == 10)")" -eq 1
+check "wake.json: core 0.1 chords" test "$(json "$tmp/h/wake.json" "int(abs(d['core_radius_m'] - 0.01905) < 1e-9)")" -eq 1
+check "hover.json: wake converged" test "$(json "$tmp/h/hover.json" "int(d['points'][0]['wake']['converged'])")" -eq 1
+check "hover.json: wake residual history" test "$(json "$tmp/h/hover.json" "len(d['points'][0]['wake']['inflow_change_history'])")" -ge 2
+check "hover: thrust positive" test "$(json "$tmp/h/hover.json" "int(d['points'][0]['CT'] > 0)")" -eq 1
+
+# Forward flight, prescribed wake with 2 turns and 15 deg steps.
+sed 's/^inflow: .*/inflow: {model: vortex_wake, free: false, turns: 2, azimuth_step_deg: 15, core_radius_chords: 0.2}/' \
+  "$src/examples/rotors/model_rotor_wind_tunnel.yaml" > "$tmp/mr.yaml"
+cp "$src/examples/rotors/naca0012.c81" "$tmp/"
+"$cbm" flight "$tmp/mr.yaml" -o "$tmp/f" > "$tmp/stdout" 2> "$tmp/stderr"
+check "wake flight exits 0" test $? -eq 0
+for f in flight.json wake.json wake_geometry.svg; do check "wake flight wrote $f" test -s "$tmp/f/$f"; done
+check "flight.json: converged with the wake" test "$(json "$tmp/f/flight.json" "int(d['converged'] and d['wake']['converged'])")" -eq 1
+check "wake.json: prescribed, 2 turns, 15 deg" \
+  test "$(json "$tmp/f/wake.json" "int((not d['free']) and d['turns'] == 2 and d['azimuth_step_deg'] == 15)")" -eq 1
+
+# Bad wake keys: one line naming the file and the key.
+expect_error() {  # expect_error NAME FILE PATTERN COMMAND...
+  local name=$1 file=$2 pattern=$3
+  shift 3
+  "$@" > "$tmp/o" 2> "$tmp/e"
+  local rc=$?
+  check "$name: non-zero exit" test $rc -ne 0 -a $rc -lt 128
+  check "$name: one line" test "$(grep -vc 'warning' "$tmp/e")" -eq 1
+  check "$name: names the file" grep -qF "$file" "$tmp/e"
+  check "$name: says '$pattern'" grep -qF "$pattern" "$tmp/e"
+}
+bad() {  # bad NAME INFLOW PATTERN
+  sed "s/^inflow: .*/inflow: $2/" "$src/examples/rotors/caradonna_tung_hover.yaml" > "$tmp/bad.yaml"
+  expect_error "$1" "$tmp/bad.yaml" "$3" "$cbm" hover "$tmp/bad.yaml" --collective 8 -o "$tmp/x"
+}
+bad "zero turns" "{model: vortex_wake, turns: 0}" "inflow.turns"
+bad "fractional turns" "{model: vortex_wake, turns: 2.5}" "inflow.turns"
+bad "negative step" "{model: vortex_wake, azimuth_step_deg: -5}" "inflow.azimuth_step_deg"
+bad "step not dividing" "{model: vortex_wake, azimuth_step_deg: 7}" "inflow.azimuth_step_deg"
+bad "core larger than the chord" "{model: vortex_wake, core_radius_chords: 1.5}" "inflow.core_radius_chords"
+bad "zero core" "{model: vortex_wake, core_radius_chords: 0}" "inflow.core_radius_chords"
+bad "free not a flag" "{model: vortex_wake, free: maybe}" "inflow.free"
+# A wake key with another model: a warning, not an error.
+sed 's/^inflow: .*/inflow: {model: uniform, turns: 3}/' "$src/examples/rotors/caradonna_tung_hover.yaml" > "$tmp/warn.yaml"
+"$cbm" hover "$tmp/warn.yaml" --collective 8 -o "$tmp/w" > /dev/null 2> "$tmp/e"
+check "wake key with uniform: exit 0" test $? -eq 0
+check "wake key with uniform: warned" grep -qF "inflow.turns is used by model vortex_wake only" "$tmp/e"
+check "no wake files without the wake" test ! -e "$tmp/w/wake.json"
+
+echo "cli.wake: $pass passed, $fail failed"
+test $fail -eq 0
