@@ -66,7 +66,9 @@ int main(int argc, char** argv) {
   }
   const cbm::dyn::RotorModel& rotor = rf.rotor;
   const cbm::dyn::AeroelasticInputs& base = *rf.aeroelastic;
-  cbm::dyn::AeroelasticInputs free_wake = base, prescribed = base;
+  cbm::dyn::AeroelasticInputs free_wake_in = base, prescribed_in = base;
+  cbm::dyn::AeroelasticInputs& free_wake = free_wake_in;
+  cbm::dyn::AeroelasticInputs& prescribed = prescribed_in;
   free_wake.aero.inflow.kind = prescribed.aero.inflow.kind = cbm::aero::InflowKind::VortexWake;
   prescribed.aero.wake.free = false;
   const double R = rotor.blade.radius, OR = rotor.nominal_rpm * 2 * std::numbers::pi / 60 * R;
@@ -76,7 +78,7 @@ int main(int argc, char** argv) {
   // 1. Hover at the weight coefficient.
   cbm::dyn::HoverSpec at_weight;
   at_weight.ct = {ct_w};
-  for (const auto* in : {&base, &free_wake}) {
+  for (const auto* in : {&base, static_cast<const cbm::dyn::AeroelasticInputs*>(&free_wake)}) {
     const auto a = clock_type::now();
     const cbm::dyn::HoverResult h = cbm::dyn::analyse_hover(rotor, *in, at_weight);
     const double t = secs(a, clock_type::now());
@@ -88,7 +90,7 @@ int main(int argc, char** argv) {
   }
   // 2. The 13-point sweep.
   if (!quick)
-    for (const auto* in : {&base, &free_wake}) {
+    for (const auto* in : {&base, static_cast<const cbm::dyn::AeroelasticInputs*>(&free_wake)}) {
       const auto a = clock_type::now();
       const cbm::dyn::HoverResult h = cbm::dyn::analyse_hover(rotor, *in, *rf.hover);
       const double t = secs(a, clock_type::now());
@@ -103,7 +105,7 @@ int main(int argc, char** argv) {
     }
   // 3, 4. Trimmed forward flight.
   std::printf("forward flight, %s trim:\n", cbm::dyn::to_string(rf.flight->trim.type));
-  for (const auto* in : {&base, &prescribed, &free_wake}) {
+  for (const auto* in : {&base, static_cast<const cbm::dyn::AeroelasticInputs*>(&prescribed), static_cast<const cbm::dyn::AeroelasticInputs*>(&free_wake)}) {
     if (quick && in == &free_wake) continue;
     const auto a = clock_type::now();
     const cbm::dyn::FlightResult f = cbm::dyn::analyse_flight(rotor, *in, *rf.flight);

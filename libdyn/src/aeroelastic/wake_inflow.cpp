@@ -17,9 +17,19 @@ namespace {
 constexpr double kMinDamping = 1.0 / 64;  // least fraction of the frozen-wake Newton step taken [-]
 }  // namespace
 
+namespace {
+/// The free wake relaxes at most relaxations_per_update times per outer iteration: its geometry settles
+/// along with the circulation instead of being converged for every intermediate circulation (the
+/// coupling's convergence still asks for an update whose relaxation met the wake's tolerance).
+aero::WakeSpec per_update(aero::WakeSpec s, const WakeCouplingOptions& o) {
+  if (o.relaxations_per_update > 0) s.max_iterations = std::min(s.max_iterations, o.relaxations_per_update);
+  return s;
+}
+}  // namespace
+
 WakeCoupling::WakeCoupling(const aero::WakeSpec& spec, const aero::WakeRotor& rotor, double root, std::string source,
                            WakeCouplingOptions options)
-    : wake_(spec, rotor, std::move(source)), root_(root), opt_(options) {}
+    : wake_(per_update(spec, options), rotor, std::move(source)), root_(root), opt_(options) {}
 
 Eigen::MatrixXd WakeCoupling::circulation(const PeriodicProblem& pb, const PeriodicSolution& s, int rows) {
   const BladeAero& b = pb.blade();

@@ -31,6 +31,7 @@ namespace cbm::dyn::detail {
 
 struct WakeCouplingOptions {
   int max_iterations = 60;   // outer iterations (wake updates) per couple() [-]
+  int relaxations_per_update = 10;  // free-wake relaxation iterations per update at most (0: the spec's) [-]
   double tolerance = 1e-4;   // largest inflow change the frozen wake asks for at convergence [-]
   double relaxation = 1.0;   // first share of the frozen wake's inflow change taken per update (halved
                              // whenever the change grows, as the wake tests' lifting line does) [-]
