@@ -13,6 +13,16 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(CBM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# A compiler cache where there is one (scripts/install-deps.sh installs ccache): a rebuild of the same
+# sources (the CI's clean clone on a machine that built them before, a second worktree) compiles
+# nothing twice. CBM_CCACHE=OFF, or CCACHE_DISABLE=1 in the environment, measures a cold build.
+option(CBM_CCACHE "Compile through ccache when it is installed" ON)
+if(CBM_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(CBM_CCACHE_PROGRAM ccache)
+  if(CBM_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${CBM_CCACHE_PROGRAM})
+  endif()
+endif()
 option(CBM_BUILD_TESTS "Build the GoogleTest suites" ON)
 # The Python module (python/, `make python`): Debian's interpreter by default, whatever python3 comes
 # first on PATH. Off in sanitizer builds (an instrumented module cannot be loaded by the interpreter).

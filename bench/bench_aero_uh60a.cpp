@@ -2,8 +2,10 @@
 // sections meshed and solved once; then, on one core, (1) the trimmed forward flight of its flight
 // block (propulsive trim, Peters-He 4 harmonics, 40 beam elements, the default modes and harmonics,
 // two linearisation updates; target 1 s) and (2) its 13-point hover collective sweep (target 1 s); and
-// (3) the whole `cbm flight` process, sections included (target 5 s). Wall-clock times, best of 3 (the
-// machine is shared), with problem sizes. Usage: bench_aero_uh60a [ROTOR.yaml].
+// (3) the whole `cbm flight` process, sections included (target 5 s); (4) the flight with the file's
+// unsteady model off (quasi-steady) for comparison (issue 17: Leishman-Beddoes flight target 1 s) and
+// (5) its manoeuvre block (target 10 s). Wall-clock times, best of 3 (the machine is shared), with
+// problem sizes. Usage: bench_aero_uh60a [ROTOR.yaml].
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -12,6 +14,7 @@
 
 #include "cbm/core/threads.hpp"
 #include "cbm/dyn/aeroelastic.hpp"
+#include "cbm/dyn/manoeuvre.hpp"
 #include "cbm/rotor/rotor_io.hpp"
 #include "cbm/cbm/blade_analysis.hpp"
 #include "cbm/rotor/blade_dyn.hpp"
@@ -39,14 +42,36 @@ int main(int argc, char** argv) {
     const cbm::dyn::HoverResult h = cbm::dyn::analyse_hover(rotor, *rf.aeroelastic, *rf.hover);
     const auto c = clock::now();
     if (rep == 0) {
-      std::printf("flight: mu %.3f, trim %s %s in %d Newton steps, %d harmonics, %d azimuths, %zu modes, %d inflow states\n",
+      std::printf("flight: mu %.3f, trim %s %s in %d Newton steps, %d harmonics, %d azimuths, %zu modes, %d inflow states, "
+                  "unsteady %s (%d delta-airloads solutions)\n",
                   f.mu, cbm::dyn::to_string(f.trim_type), f.converged ? "converged" : "NOT converged", f.iterations, f.harmonics,
-                  f.time_points, f.modes.size(), f.inflow_states);
+                  f.time_points, f.modes.size(), f.inflow_states, cbm::aero::to_string(f.unsteady).c_str(),
+                  f.unsteady_iterations);
       std::printf("hover: %zu collectives\n", h.points.size());
     }
     std::printf("run %d: trimmed flight %.3f s, hover sweep %.3f s\n", rep + 1, secs(a, b), secs(b, c));
     best_flight = std::min(best_flight, secs(a, b));
     best_hover = std::min(best_hover, secs(b, c));
+  }
+  // Quasi-steady for comparison, and the manoeuvre.
+  cbm::dyn::AeroelasticInputs qs = *rf.aeroelastic;
+  qs.aero.lifting_line.unsteady = cbm::aero::UnsteadyModel::QuasiSteady;
+  double best_qs = 1e30, best_man = 1e30;
+  for (int rep = 0; rep < 3; ++rep) {
+    const auto a = clock::now();
+    (void)cbm::dyn::analyse_flight(rotor, qs, *rf.flight);
+    best_qs = std::min(best_qs, secs(a, clock::now()));
+  }
+  if (rf.manoeuvre) {
+    for (int rep = 0; rep < 2; ++rep) {
+      const auto a = clock::now();
+      const cbm::dyn::ManoeuvreResult m = cbm::dyn::analyse_manoeuvre(rotor, *rf.aeroelastic, *rf.flight, *rf.manoeuvre);
+      const double t = secs(a, clock::now());
+      if (rep == 0)
+        std::printf("manoeuvre: %.2f s of flight, %d steps after a %d-revolution lead-in, %d blades, %zu modes: %.3f s\n",
+                    rf.manoeuvre->duration_s, m.steps, m.lead_in_revolutions, rotor.blades, m.trim.modes.size(), t);
+      best_man = std::min(best_man, t);
+    }
   }
   // The whole command, as a user runs it.
   double best_cmd = 1e30;
@@ -59,8 +84,8 @@ int main(int argc, char** argv) {
     }
     best_cmd = std::min(best_cmd, secs(a, clock::now()));
   }
-  std::printf("best of 3: trimmed flight %.3f s (target 1 s, one core), hover sweep %.3f s (target 1 s), whole cbm flight "
-              "%.3f s (target 5 s)\n",
-              best_flight, best_hover, best_cmd);
-  return best_flight <= 1.0 && best_hover <= 1.0 && best_cmd <= 5.0 ? 0 : 1;
+  std::printf("best of 3: trimmed flight %.3f s (target 1 s, one core; quasi-steady %.3f s), hover sweep %.3f s (target 1 s), "
+              "whole cbm flight %.3f s (target 5 s), manoeuvre %.3f s (target 10 s)\n",
+              best_flight, best_qs, best_hover, best_cmd, rf.manoeuvre ? best_man : 0.0);
+  return best_flight <= 1.0 && best_hover <= 1.0 && best_cmd <= 5.0 && (!rf.manoeuvre || best_man <= 10.0) ? 0 : 1;
 }

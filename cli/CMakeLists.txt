@@ -8,3 +8,5 @@ target_link_libraries(cbm PRIVATE cbm::mc)
 target_sources(cbm PRIVATE cmd_vibration.cpp)
 # `cbm airfoil` (issue 17): the pitching airfoil of libaero (cbm/aero/airfoil_run.hpp).
 target_sources(cbm PRIVATE cmd_airfoil.cpp)
+# `cbm manoeuvre` (issue 17): the time march through a manoeuvre (cbm/dyn/manoeuvre.hpp).
+target_sources(cbm PRIVATE cmd_manoeuvre.cpp)

@@ -15,4 +15,5 @@ void add_flight(CLI::App& app);
 void add_mc(CLI::App& app);
 void add_vibration(CLI::App& app);
 void add_airfoil(CLI::App& app);
+void add_manoeuvre(CLI::App& app);
 }  // namespace cbm::cli

@@ -58,6 +58,7 @@ int main(int argc, char** argv) {
   cbm::cli::add_blade(app);
   cbm::cli::add_hover(app);
   cbm::cli::add_flight(app);
+  cbm::cli::add_manoeuvre(app);
   cbm::cli::add_mc(app);
   cbm::cli::add_vibration(app);
   cbm::cli::add_airfoil(app);

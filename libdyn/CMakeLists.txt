@@ -17,6 +17,7 @@ add_library(cbm_dyn
   src/aeroelastic/analysis.cpp
   src/aeroelastic/blade_aero.cpp
   src/aeroelastic/blade_loads.cpp
+  src/aeroelastic/manoeuvre.cpp
   src/aeroelastic/modal_model.cpp
   src/aeroelastic/periodic.cpp
   src/aeroelastic/time_march.cpp

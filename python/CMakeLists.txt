@@ -6,7 +6,9 @@ set(PYBIND11_FINDPYTHON ON)
 find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
 find_package(pybind11 CONFIG REQUIRED)
 
-pybind11_add_module(cbm_python MODULE src/module.cpp src/py_section.cpp src/py_rotor.cpp src/py_airframe.cpp src/py_aero.cpp)
+# NO_EXTRAS: no link-time optimisation (a serial LTRANS step in every build, for nothing: the
+# module's own code is thin bindings, the work is in the static libraries, which are not LTO-built).
+pybind11_add_module(cbm_python MODULE NO_EXTRAS src/module.cpp src/py_section.cpp src/py_rotor.cpp src/py_airframe.cpp src/py_aero.cpp)
 set_target_properties(cbm_python PROPERTIES OUTPUT_NAME cbm LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 target_link_libraries(cbm_python PRIVATE cbm::rotor fmt::fmt cbm_warnings)
 

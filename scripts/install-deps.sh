@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
+  ccache                 # compiler cache (CMakeLists.txt CBM_CCACHE): rebuilds compile nothing twice
   libeigen3-dev          # dense/sparse linear algebra (all libraries)
   libsuitesparse-dev     # CHOLMOD / UMFPACK (libbeam)
   libopenblas0-pthread   # optimised, thread-safe BLAS for CHOLMOD's supernodal factorisation (the serial

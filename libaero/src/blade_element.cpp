@@ -26,7 +26,8 @@ SectionFlow section_flow(const SectionGeometry& st, const StationKinematics& k, 
 
   // Air velocity in rotating components at blade azimuth psi_blade.
   const double c = std::cos(psi_blade), s = std::sin(psi_blade);
-  const double Vx = env.V * std::cos(env.shaft), Vz = env.V * std::sin(env.shaft);
+  const double V = flight_speed(env, env.shaft);
+  const double Vx = V * std::cos(env.shaft), Vz = V * std::sin(env.shaft);
   const Vector3d air(Vx * c, -Vx * s, Vz - lambda_i * env.omega * env.radius);
 
   // Relative wind at the three-quarter chord.

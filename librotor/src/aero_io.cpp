@@ -252,6 +252,23 @@ struct Rd {
     f.trim = trim(n["trim"]);
     return f;
   }
+
+  ManoeuvreSpec manoeuvre(const YAML::Node& n) const {
+    ManoeuvreSpec m;
+    if (!n.IsMap()) fail("manoeuvre", "expected a mapping (duration_s, t_s and the histories)");
+    m.duration_s = required(n, "duration_s", "manoeuvre");
+    m.t_s = list(n["t_s"], "manoeuvre.t_s");
+    auto history = [&](const char* key) {
+      return n[key] ? list(n[key], fmt::format("manoeuvre.{}", key)) : std::vector<double>{};
+    };
+    m.pitch_rate_deg_s = history("pitch_rate_deg_s");
+    m.load_factor = history("load_factor");
+    m.theta0_deg = history("theta0_deg");
+    m.theta1c_deg = history("theta1c_deg");
+    m.theta1s_deg = history("theta1s_deg");
+    validate(m, y.file());
+    return m;
+  }
 };
 
 }  // namespace
@@ -263,12 +280,12 @@ bool has_aero_blocks(const YAML::Node& doc) {
 }
 
 const std::vector<std::string>& aero_keys() {
-  static const std::vector<std::string> k{"aero", "air", "inflow", "hover", "flight", "rotation", "gravity"};
+  static const std::vector<std::string> k{"aero", "air", "inflow", "hover", "flight", "rotation", "gravity", "manoeuvre"};
   return k;
 }
 
 void declare_aero_keys(KeySchema& s) {
-  s.add("", {"aero", "air", "inflow", "hover", "flight", "rotation", "gravity"});
+  s.add("", {"aero", "air", "inflow", "hover", "flight", "rotation", "gravity", "manoeuvre"});
   s.add("aero", {"chord", "twist", "pitch_axis", "root_cutout", "airfoils", "tip_loss", "compressibility", "unsteady"});
   s.add("aero.chord", {"r", "m"});
   s.add("aero.twist", {"r", "deg"});
@@ -282,6 +299,7 @@ void declare_aero_keys(KeySchema& s) {
   s.add("flight", {"mu", "speed", "shaft_deg", "trim"});
   s.add("flight.trim", {"type", "ct", "roll_Nm", "pitch_Nm", "weight_N", "drag_area_m2", "controls"});
   s.add("flight.trim.controls", {"theta0_deg", "theta1c_deg", "theta1s_deg"});
+  s.add("manoeuvre", {"duration_s", "t_s", "pitch_rate_deg_s", "load_factor", "theta0_deg", "theta1c_deg", "theta1s_deg"});
 }
 
 std::optional<double> read_gravity(const YAML::Node& doc, const StrictYaml& y) {
@@ -316,6 +334,10 @@ void read_aero_blocks(const YAML::Node& doc, const StrictYaml& y, const fs::path
   else rd.warn("inflow: not given: uniform momentum inflow is used");
   if (doc["hover"]) out.hover = rd.hover(doc["hover"]);
   if (doc["flight"]) out.flight = rd.flight(doc["flight"]);
+  if (doc["manoeuvre"]) {
+    if (!doc["flight"]) rd.fail("manoeuvre", "needs the flight block (the trimmed condition it starts from)");
+    out.manoeuvre = rd.manoeuvre(doc["manoeuvre"]);
+  }
   if (const YAML::Node r = doc["rotation"]) {
     const std::string v = rd.word(r, "rotation");
     if (v == "clockwise") in.clockwise = true;

@@ -50,6 +50,12 @@ dyn::FlightResult analyse_flight(const RotorAnalysis& r, const dyn::FlightSpec& 
   return dyn::analyse_flight(r.rotor, aeroelastic_inputs(r, "flight"), spec, o);
 }
 
+dyn::ManoeuvreResult analyse_manoeuvre(const RotorAnalysis& r, const dyn::FlightSpec& flight,
+                                       const dyn::ManoeuvreSpec& manoeuvre, const dyn::AeroelasticOptions& o,
+                                       const dyn::ManoeuvreOptions& march) {
+  return dyn::analyse_manoeuvre(r.rotor, aeroelastic_inputs(r, "manoeuvre"), flight, manoeuvre, o, march);
+}
+
 std::vector<std::string> check_mode_count(const dyn::BeamSystem& sys, int modes, const std::string& what) {
   const dyn::ModeCapacity c = dyn::mode_capacity(sys);
   if (modes > c.available)

@@ -223,7 +223,28 @@ void bind_rotor(py::module_& m) {
           "Trimmed forward flight, as `cbm flight`: advance ratio mu [-], shaft angle shaft_deg [deg] (positive nose up), "
           "trim a dict of the rotor file's flight.trim keys ({'type': 'wind_tunnel', 'ct': 0.0064}, ...); None keeps the "
           "rotor file's. Returns the flight.json document (FORMATS.md section 7) as a dict (converged: false when the "
-          "trim did not converge). Releases the GIL.");
+          "trim did not converge). Releases the GIL.")
+      .def(
+          "manoeuvre",
+          [](const Rotor& r, int steps_per_rev, int lead_in) {
+            aeroelastic_inputs(*r.analysis, "manoeuvre");
+            if (!r.analysis->flight) throw InputError(r.path, "flight", "missing (the trimmed condition the manoeuvre starts from)");
+            if (!r.analysis->manoeuvre) throw InputError(r.path, "manoeuvre", "missing (duration_s, t_s and the histories)");
+            if (steps_per_rev < 36 || steps_per_rev > 3600) throw InputError(r.path, "steps_per_rev", "must lie in 36..3600");
+            if (lead_in < 0 || lead_in > 200) throw InputError(r.path, "lead_in", "must lie in 0..200 revolutions");
+            dyn::ManoeuvreOptions mo;
+            mo.steps_per_rev = steps_per_rev;
+            mo.lead_in_revolutions = lead_in;
+            std::string text;
+            {
+              py::gil_scoped_release release;
+              text = dyn::manoeuvre_json(analyse_manoeuvre(*r.analysis, *r.analysis->flight, *r.analysis->manoeuvre, {}, mo));
+            }
+            return json_to_python(text);
+          },
+          py::kw_only(), py::arg("steps_per_rev") = 360, py::arg("lead_in") = 3,
+          "The rotor file's manoeuvre from its trimmed flight, as `cbm manoeuvre`: the manoeuvre.json document "
+          "(FORMATS.md section 7) as a dict. Releases the GIL.");
 
   m.def(
       "read_rotor",

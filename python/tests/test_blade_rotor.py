@@ -103,3 +103,25 @@ def test_example_sweep_runs(tmp_path):
     assert data.shape == (3, 3)
     assert data[0, 1] > data[1, 1] > data[2, 1]  # EI: 0 > 45 > 90 deg
     assert data[1, 2] > data[0, 2] and data[1, 2] > data[2, 2]  # GJ largest at 45 deg
+
+
+def test_rotor_manoeuvre_equals_cli(tmp_path):
+    # The model rotor with a short pull-up appended (the rotor file is this test's own).
+    src = (SOURCE / "examples" / "rotors" / "model_rotor_wind_tunnel.yaml").read_text()
+    src = src.replace("naca0012.c81", str(SOURCE / "examples" / "rotors" / "naca0012.c81"))
+    src += "manoeuvre:\n  duration_s: 0.05\n  t_s: [0.0, 0.05]\n  pitch_rate_deg_s: [0.0, 10.0]\n"
+    path = tmp_path / "pullup.yaml"
+    path.write_text(src)
+    run_cli("manoeuvre", path, "-o", tmp_path, "--steps-per-rev", 72, "--lead-in", 1)
+    doc = load_json(tmp_path / "manoeuvre.json")
+    got = cbm.read_rotor(str(path)).manoeuvre(steps_per_rev=72, lead_in=1)
+    assert got["t_s"] == pytest.approx(doc["t_s"], rel=1e-12)
+    # The same analysis; the trim's Newton stops at its tolerance (1e-9, scaled), where a different
+    # summation order (BLAS threads of the process) may leave it: equal to 1e-8 of the loads' scale.
+    scale = max(abs(v) for v in doc["hub_loads"]["Fz"])
+    for c in ["Fx", "Fz", "My"]:
+        assert got["hub_loads"][c] == pytest.approx(doc["hub_loads"][c], rel=0, abs=1e-8 * scale), c
+    with pytest.raises(cbm.InputError, match="steps_per_rev"):
+        cbm.read_rotor(str(path)).manoeuvre(steps_per_rev=10)
+    with pytest.raises(cbm.InputError, match="manoeuvre"):
+        cbm.read_rotor(str(SOURCE / "examples" / "rotors" / "model_rotor_wind_tunnel.yaml")).manoeuvre()

@@ -56,7 +56,11 @@ TEST(Uh60aAero, ForwardFlightC8513IsPlausible) {
   // Propulsive balance in wind axes (to the sampling error of the output azimuths).
   const double a = f.shaft_deg * std::numbers::pi / 180, Fx = f.hub_fixed.c[0].cos[0], Fz = f.hub_fixed.c[2].cos[0];
   const double W = ra.flight->trim.weight_N, D = 0.5 * 1.13 * f.speed_mps * f.speed_mps * ra.flight->trim.drag_area_m2;
-  EXPECT_NEAR(-Fx * std::sin(a) + Fz * std::cos(a), W, 1e-3 * W);
+  // The blades hang on the hub: with gravity on, the hub carries the thrust less their weight.
+  const double g = ra.aeroelastic->gravity;
+  const double Wb = ra.rotor.blades * dyn::blade_mass(ra.rotor.blade) * g;
+  std::printf("rotor blades' weight %.1f N (gravity %.5f m/s^2)\n", Wb, g);
+  EXPECT_NEAR(-Fx * std::sin(a) + Fz * std::cos(a), W - Wb, 1e-3 * W);
   EXPECT_NEAR(Fx * std::cos(a) + Fz * std::sin(a), -D, 1e-3 * W);
   for (std::size_t n = 1; n < f.hub_fixed.harmonics.size(); ++n)
     if (n % 4 != 0) { EXPECT_LT(f.hub_fixed.c[2].amplitude(n), 1e-9 * W) << n; }

@@ -9,6 +9,9 @@ set_tests_properties(cli.strength PROPERTIES TIMEOUT 300)
 # Aeroelastic commands (issue 8): cbm hover, cbm flight, their overrides and bad input.
 add_test(NAME cli.aero COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_aero.sh $<TARGET_FILE:cbm> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.aero PROPERTIES TIMEOUT 300)
+# Manoeuvres (issue 17): cbm manoeuvre's outputs and bad input.
+add_test(NAME cli.manoeuvre COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_manoeuvre.sh $<TARGET_FILE:cbm> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.manoeuvre PROPERTIES TIMEOUT 300)
 # Airframe vibration (issue 19): cbm vibration on the SA349/2 examples, CSV and flight.json hub loads, bad input.
 add_test(NAME cli.vibration COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_vibration.sh $<TARGET_FILE:cbm> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.vibration PROPERTIES TIMEOUT 300)

@@ -12,6 +12,7 @@ add_executable(test_dyn
   test_aero_hover.cpp
   test_aero_periodic.cpp
   test_aero_gravity.cpp
+  test_manoeuvre.cpp
   test_nonstructural.cpp
   test_mode_kind.cpp
   test_mode_capacity.cpp

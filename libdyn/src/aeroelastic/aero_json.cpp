@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cbm/dyn/aeroelastic.hpp"
+#include "cbm/dyn/manoeuvre.hpp"
 #include "cbm/error.hpp"
 
 namespace cbm::dyn {
@@ -105,5 +106,37 @@ std::string flight_json(const FlightResult& f, int indent) {
 }
 
 void write_flight_json(const FlightResult& f, const std::filesystem::path& file) { write(flight_json(f), file); }
+
+std::string manoeuvre_json(const ManoeuvreResult& m, int indent) {
+  json j;
+  j["rotor"] = m.rotor;
+  j["blades"] = m.blades;
+  j["rpm"] = m.rpm;
+  j["units"] = {{"t_s", "s"}, {"psi_deg", "deg"}, {"hub_loads", "N, N m (hub frame, all blades on the hub)"},
+                {"section_loads", "N m (blade 0, deflected section frame)"}, {"tip_response", "m, deg (blade 0)"},
+                {"airloads", "- (Mach^2 times the coefficients, blade 0)"}};
+  j["trim"] = {{"converged", m.trim.converged}, {"mu", m.trim.mu}, {"shaft_deg", m.trim.shaft_deg},
+               {"theta0_deg", m.trim.theta0_deg}, {"theta1c_deg", m.trim.theta1c_deg}, {"theta1s_deg", m.trim.theta1s_deg},
+               {"CT", m.trim.perf.CT}};
+  j["lead_in"] = {{"revolutions", m.lead_in_revolutions}, {"change", m.lead_in_change}};
+  j["steps"] = m.steps;
+  j["t_s"] = m.t_s;
+  j["psi_deg"] = m.psi_deg;
+  j["inputs"] = {{"pitch_rate_deg_s", m.pitch_rate_deg_s}, {"load_factor", m.load_factor}, {"theta0_deg", m.theta0_deg},
+                 {"theta1c_deg", m.theta1c_deg}, {"theta1s_deg", m.theta1s_deg}};
+  static const char* names[6] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
+  for (std::size_t c = 0; c < 6; ++c) j["hub_loads"][names[c]] = m.hub_loads[c];
+  j["section_loads"] = json::array();
+  for (const ManoeuvreSeries& s : m.section_loads)
+    j["section_loads"].push_back({{"r", s.r}, {"flap_moment_Nm", s.flap_moment_Nm}, {"lag_moment_Nm", s.lag_moment_Nm},
+                                  {"torsion_Nm", s.torsion_Nm}});
+  j["airloads"] = json::array();
+  for (const AirloadSeries& a : m.airloads) j["airloads"].push_back({{"r", a.r}, {"m2cn", a.m2cn}, {"m2cm", a.m2cm}});
+  j["tip_response"] = {{"flap_m", m.tip_flap_m}, {"lag_m", m.tip_lag_m}, {"torsion_deg", m.tip_torsion_deg}};
+  j["seconds"] = m.seconds;
+  return j.dump(indent);
+}
+
+void write_manoeuvre_json(const ManoeuvreResult& m, const std::filesystem::path& file) { write(manoeuvre_json(m), file); }
 
 }  // namespace cbm::dyn

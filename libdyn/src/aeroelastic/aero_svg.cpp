@@ -12,6 +12,7 @@
 
 #include "cbm/core/svg.hpp"
 #include "cbm/dyn/aeroelastic.hpp"
+#include "cbm/dyn/manoeuvre.hpp"
 #include "cbm/error.hpp"
 
 namespace cbm::dyn {
@@ -49,6 +50,10 @@ void range(const std::vector<Series>& ss, double& lo, double& hi, bool use_x) {
     const double pad = 0.05 * (hi - lo);
     lo -= pad, hi += pad;
   }
+}
+
+Series curve(const std::vector<double>& x, const std::vector<double>& y, std::string label, const char* colour) {
+  return {x, y, std::move(label), colour, "", false};
 }
 
 /// One panel of line series with a legend in its top-right corner.
@@ -312,6 +317,72 @@ void write_flight_svgs(const FlightResult& f, const std::filesystem::path& dir) 
        f.disk.alpha_deg, true, sub, f.clockwise);
   disk(dir / "flight_disk_m2cn.svg", "Normal force M^2 cn over the rotor disk", "M^2 cn [-]", f.psi_deg, f.disk.r,
        f.disk.m2cn, false, sub, f.clockwise);
+  if (f.unsteady == aero::UnsteadyModel::LeishmanBeddoes) {
+    // Dynamic stall shows in the moment (moment stall) and where the flow separates.
+    disk(dir / "flight_disk_m2cm.svg", "Pitching moment M^2 cm over the rotor disk (Leishman-Beddoes)", "M^2 cm [-]",
+         f.psi_deg, f.disk.r, f.disk.m2cm, true, sub, f.clockwise);
+    if (!f.disk.separation.empty())
+      disk(dir / "flight_disk_separation.svg", "Trailing-edge separation point f (1 attached, 0 separated)", "f [-]",
+           f.psi_deg, f.disk.r, f.disk.separation, false, sub, f.clockwise);
+  }
+}
+
+void write_manoeuvre_svgs(const ManoeuvreResult& m, const std::filesystem::path& dir) {
+  const std::string sub = fmt::format("{}: {} blades, {:g} rpm; from the trim at mu {:.3f} (theta0 {:.2f}, theta1c {:.2f}, "
+                                      "theta1s {:.2f} deg)",
+                                      m.rotor, m.blades, m.rpm, m.trim.mu, m.trim.theta0_deg, m.trim.theta1c_deg,
+                                      m.trim.theta1s_deg);
+  const std::vector<double>& t = m.t_s;
+  {
+    Svg svg(860, 900);
+    panel(svg, Axes{90, 60, 700, 150, 0, 1, 0, 1},
+          {curve(t, m.pitch_rate_deg_s, "pitch rate [deg/s]", kColours[0]), curve(t, m.load_factor, "load factor [-]", kColours[1])},
+          "", "input", "Manoeuvre inputs", false);
+    panel(svg, Axes{90, 260, 700, 150, 0, 1, 0, 1},
+          {curve(t, m.theta0_deg, "theta0", kColours[0]), curve(t, m.theta1c_deg, "theta1c", kColours[1]),
+           curve(t, m.theta1s_deg, "theta1s", kColours[2])},
+          "", "controls [deg]", "Controls", false);
+    panel(svg, Axes{90, 460, 700, 150, 0, 1, 0, 1},
+          {curve(t, m.hub_loads[0], "Fx", kColours[0]), curve(t, m.hub_loads[1], "Fy", kColours[1]), curve(t, m.hub_loads[2], "Fz", kColours[2])},
+          "", "force [N]", "Hub forces (hub frame, all blades on the hub)", false);
+    panel(svg, Axes{90, 660, 700, 150, 0, 1, 0, 1},
+          {curve(t, m.hub_loads[3], "Mx", kColours[0]), curve(t, m.hub_loads[4], "My", kColours[1]), curve(t, m.hub_loads[5], "Mz", kColours[2])},
+          "time [s]", "moment [N m]", "Hub moments");
+    svg.text(90, 880, sub, 11, "start", "#333");
+    save(svg, dir / "manoeuvre_hub_loads.svg");
+  }
+  {
+    Svg svg(860, 900);
+    panel(svg, Axes{90, 60, 700, 150, 0, 1, 0, 1}, {curve(t, m.tip_flap_m, "flap [m]", kColours[0]), curve(t, m.tip_lag_m, "lag [m]", kColours[1])},
+          "", "tip [m]", "Blade 0 tip response", false);
+    panel(svg, Axes{90, 260, 700, 150, 0, 1, 0, 1}, {curve(t, m.tip_torsion_deg, "elastic torsion", kColours[2])}, "",
+          "torsion [deg]", "Tip elastic torsion", false);
+    std::vector<Series> flap, tors;
+    for (std::size_t i = 0; i < m.section_loads.size(); ++i) {
+      const ManoeuvreSeries& s = m.section_loads[i];
+      if (std::lround(s.r * 10) % 2 == 0) continue;  // r/R 0.1, 0.3, ..., 0.9: five curves
+      const std::string lab = fmt::format("r/R {:.1f}", s.r);
+      flap.push_back(curve(t, s.flap_moment_Nm, lab, kColours[i % 9]));
+      tors.push_back(curve(t, s.torsion_Nm, lab, kColours[i % 9]));
+    }
+    panel(svg, Axes{90, 460, 700, 150, 0, 1, 0, 1}, flap, "", "flap moment [N m]", "Blade 0 flap bending moment", false);
+    panel(svg, Axes{90, 660, 700, 150, 0, 1, 0, 1}, tors, "time [s]", "torsion [N m]", "Blade 0 torsion moment");
+    svg.text(90, 880, sub, 11, "start", "#333");
+    save(svg, dir / "manoeuvre_blade.svg");
+  }
+  {
+    Svg svg(860, 560);
+    std::vector<Series> cn, cm;
+    for (std::size_t i = 0; i < m.airloads.size(); ++i) {
+      const std::string lab = fmt::format("r/R {:.3f}", m.airloads[i].r);
+      cn.push_back(curve(t, m.airloads[i].m2cn, lab, kColours[i % 9]));
+      cm.push_back(curve(t, m.airloads[i].m2cm, lab, kColours[i % 9]));
+    }
+    panel(svg, Axes{90, 60, 700, 180, 0, 1, 0, 1}, cn, "", "M^2 cn [-]", "Blade 0 airloads: normal force", false);
+    panel(svg, Axes{90, 300, 700, 180, 0, 1, 0, 1}, cm, "time [s]", "M^2 cm [-]", "pitching moment (quarter chord)");
+    svg.text(90, 540, sub, 11, "start", "#333");
+    save(svg, dir / "manoeuvre_airloads.svg");
+  }
 }
 
 }  // namespace cbm::dyn

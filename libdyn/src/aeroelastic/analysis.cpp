@@ -12,6 +12,7 @@
 #include "cbm/core/constants.hpp"
 #include "cbm/dyn/aeroelastic.hpp"
 #include "cbm/error.hpp"
+#include "flight_context.hpp"
 #include "periodic.hpp"
 #include "setup.hpp"
 #include "time_march.hpp"
@@ -404,15 +405,6 @@ RotorPerformance performance(const AeroSetup& su, const PeriodicProblem& pb, con
   return p;
 }
 
-/// Tip response at an instant: flap (Z) [m], lag (aft, -Y) [m], elastic torsion [rad].
-std::array<double, 3> tip_response(const AeroSetup& su, const Linearised& l, const InstantState& st) {
-  const ModalModel& m = l.modal;
-  const double dth = control_pitch(st.c, st.psi) - m.collective;
-  const Vector6d u = l.at.steady_tip + l.at.psi_tip * dth + l.at.G_tip * st.eta;
-  (void)su;
-  return {u(2), -u(1), u(3) - dth};
-}
-
 /// The tip relative to the blade attachment at an instant: flap (up), lag (aft) [m] and twist [rad]
 /// in the axes of the section outboard of the pitch bearing (after the hinge and bearing rotations).
 std::array<double, 3> tip_elastic(const Linearised& l, const InstantState& st) {
@@ -486,7 +478,7 @@ HoverResult analyse_hover(const RotorModel& rotor, const AeroelasticInputs& in, 
     p.perf = performance(su, *sv->problem, sv->sol);
     p.figure_of_merit = p.perf.CT > 0 && p.perf.CP > 0 ? std::pow(p.perf.CT, 1.5) / std::sqrt(2.0) / p.perf.CP : 0.0;
     const InstantState st = sv->problem->instant(sv->sol, 0);
-    const auto tip = tip_response(su, *sv->lin, st);
+    const auto tip = tip_motion(sv->lin->aero, st);
     p.tip_flap_m = tip[0];
     p.tip_lag_m = tip[1];
     p.tip_torsion_deg = tip[2] / kDeg;
@@ -513,8 +505,13 @@ HoverResult analyse_hover(const RotorModel& rotor, const AeroelasticInputs& in, 
 
 FlightResult analyse_flight(const RotorModel& rotor, const AeroelasticInputs& in, const FlightSpec& spec,
                             const AeroelasticOptions& opt) {
+  return detail::analyse_flight_then(rotor, in, spec, opt, {});
+}
+
+FlightResult detail::analyse_flight_then(const RotorModel& rotor, const AeroelasticInputs& in, const FlightSpec& spec,
+                                         const AeroelasticOptions& opt, const FlightContinuation& then) {
   const auto t0 = std::chrono::steady_clock::now();
-  const AeroSetup su(rotor, in, opt);
+  AeroSetup su(rotor, in, opt);
   FlightResult out;
   out.rotor = rotor.name;
   out.blades = rotor.blades;
@@ -525,9 +522,11 @@ FlightResult analyse_flight(const RotorModel& rotor, const AeroelasticInputs& in
   out.flap_span = su.flap_span;
   const double OR = su.omega * su.blade.radius;
   const double shaft0 = spec.shaft_deg * kDeg;
-  // The flight speed: given, or from mu at the given shaft angle (held while a propulsive trim moves
-  // the shaft).
+  // The flight speed: given, or from mu at the given shaft angle. A propulsive trim moves the shaft:
+  // then mu is held and the speed follows the trimmed angle (FORMATS.md section 7), or the given
+  // speed is held.
   const double V = spec.speed ? *spec.speed : spec.mu.value_or(0.0) * OR / std::cos(shaft0);
+  if (spec.trim.type == TrimType::Propulsive && !spec.speed) su.env.held_mu = spec.mu.value_or(0.0);
   const PeriodicOptions po = periodic_options(opt, rotor.blades, false);
 
   TrimProblem trim;
@@ -593,8 +592,8 @@ FlightResult analyse_flight(const RotorModel& rotor, const AeroelasticInputs& in
   out.residual = s.residual;
   out.iterations = s.iterations;
   out.shaft_deg = s.c.shaft / kDeg;
-  out.speed_mps = V;
-  out.mu = V * std::cos(s.c.shaft) / OR;
+  out.speed_mps = flight_speed(sv.lin->aero.env, s.c.shaft);
+  out.mu = out.speed_mps * std::cos(s.c.shaft) / OR;
   out.theta0_deg = s.c.theta0 / kDeg;
   out.theta1c_deg = s.c.theta1c / kDeg;
   out.theta1s_deg = s.c.theta1s / kDeg;
@@ -642,7 +641,7 @@ FlightResult analyse_flight(const RotorModel& rotor, const AeroelasticInputs& in
     out.psi_deg.push_back(psi / kDeg);
     InstantState st = pb.instant_at(s, psi);
     if (!output_sources.empty()) st.coefficients = &output_sources[static_cast<std::size_t>(k)];
-    const auto tip = tip_response(su, *sv.lin, st);
+    const auto tip = tip_motion(sv.lin->aero, st);
     out.tip_flap_m.push_back(tip[0]);
     out.tip_lag_m.push_back(tip[1]);
     out.tip_torsion_deg.push_back(tip[2] / kDeg);
@@ -695,6 +694,7 @@ FlightResult analyse_flight(const RotorModel& rotor, const AeroelasticInputs& in
     out.vibratory[c6] = ref > 0 ? out.hub_fixed.c[c6].amplitude(static_cast<std::size_t>(N)) / ref : 0.0;
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (then && out.converged) then(FlightContext{su, pb, s, us.active() ? &us : nullptr, out});
   return out;
 }
 

@@ -106,7 +106,8 @@ StationModes station_modes(const BeamSystem& sys, const std::vector<AeroStation>
 
 RotorFlow rotor_flow(const AeroEnvironment& env, double shaft) {
   const double OR = env.omega * env.radius;
-  return {env.V * std::cos(shaft) / OR, -env.V * std::sin(shaft) / OR};
+  const double V = flight_speed(env, shaft);
+  return {V * std::cos(shaft) / OR, -V * std::sin(shaft) / OR};
 }
 
 namespace {
@@ -149,6 +150,17 @@ InstantResult evaluate(const BladeAero& b, const InstantState& s, bool jacobian)
   // The weight (its mean is in the steady state's dead loads, so in dead_modal; the 1/rev in-plane
   // part of a tilted shaft drives the blade here).
   if (b.gravity != 0.0) r.Q.noalias() += m.gravity_modal * gravity_rotating(b.gravity, s.c.shaft, s.psi);
+  // A manoeuvre's hub motion: the inertial loads -M0 (a0 + A x) of its acceleration field on the
+  // undeformed blade (the Coriolis loads of the hub rates on the elastic velocities, and the field's
+  // change with the deflection, are second order for body rates << Omega).
+  if (s.motion) {
+    const FrameMotion fm = frame_motion(W, s.motion, s.psi);
+    const Matrix3d A = motion_field_matrix(W, fm);
+    Eigen::Matrix<double, 9, 1> a9;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) a9(3 * i + j) = A(i, j);
+    r.Q.noalias() -= m.gravity_modal * fm.a + m.field_modal * a9;
+  }
   r.F = Eigen::VectorXd::Zero(nx);
   if (jacobian) {
     r.Q_eta = Eigen::MatrixXd::Zero(n, n);

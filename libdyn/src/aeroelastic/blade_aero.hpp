@@ -2,6 +2,7 @@
 // One blade of the rotor at one instant: its modal state -> lifting-line loads -> modal forces, its
 // share of the inflow forcing, and the aerodynamic resultants, with the derivatives the harmonic-
 // balance Newton needs. All blades are alike; blade k at azimuth psi + 2 pi k / N is blade 0 later.
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -57,6 +58,49 @@ inline Vector3d gravity_rotating(double g, double shaft, double psi) {
   return g * Vector3d(std::sin(shaft) * std::cos(psi), -std::sin(shaft) * std::sin(psi), -std::cos(shaft));
 }
 
+/// The motion of the hub beyond the shaft's steady rotation (a manoeuvre), hub-frame components: the
+/// hub's angular velocity w [rad/s] and its rate dw [rad/s^2] (body rates, e.g. pitch about y), and
+/// the acceleration a of the hub centre [m/s^2] (beyond gravity, which BladeAero::gravity carries).
+struct HubMotion {
+  Vector3d w = Vector3d::Zero(), dw = Vector3d::Zero(), a = Vector3d::Zero();
+};
+
+/// A hub frame vector in the rotating frame of a blade at azimuth psi (x radial, y toward the
+/// leading edge, z up; counterclockwise rotation): R(psi)' v.
+inline Vector3d hub_to_rotating(const Vector3d& v, double psi) {
+  const double c = std::cos(psi), s = std::sin(psi);
+  return {c * v.x() + s * v.y(), -s * v.x() + c * v.y(), v.z()};
+}
+
+/// The rotating frame's motion at azimuth psi for rotor speed Omega [rad/s] under a hub motion:
+/// its angular velocity O = Omega z + w, the rate of O (the rotating components of dw less the
+/// transport Omega z x w, since w turns in the rotating frame) and the origin's acceleration.
+struct FrameMotion {
+  Vector3d O = Vector3d::Zero(), dO = Vector3d::Zero(), a = Vector3d::Zero();
+};
+inline FrameMotion frame_motion(double omega, const HubMotion* hub, double psi) {
+  FrameMotion f;
+  f.O = Vector3d(0.0, 0.0, omega);
+  if (!hub) return f;
+  const Vector3d w = hub_to_rotating(hub->w, psi);
+  f.O += w;
+  f.dO = hub_to_rotating(hub->dw, psi) - Vector3d(0.0, 0.0, omega).cross(w);
+  f.a = hub_to_rotating(hub->a, psi);
+  return f;
+}
+
+/// The acceleration field of the hub motion on the undeformed blade beyond the steady rotation's:
+/// a(x) = a0 + A x with A = [dO]x + [O]x^2 - [Omega z]x^2 (rotating frame) [1/s^2].
+inline Matrix3d motion_field_matrix(double omega, const FrameMotion& f) {
+  auto skew = [](const Vector3d& v) {
+    Matrix3d S;
+    S << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
+    return S;
+  };
+  const Matrix3d So = skew(f.O), Sz = skew(Vector3d(0.0, 0.0, omega));
+  return skew(f.dO) + So * So - Sz * Sz;
+}
+
 struct InstantState {
   double psi = 0.0;        // blade azimuth [rad]
   Eigen::VectorXd eta;     // modal coordinates
@@ -65,6 +109,8 @@ struct InstantState {
   Controls c;
   /// Where the section coefficients come from (null: the static tables, quasi-steady).
   const CoefficientSource* coefficients = nullptr;
+  /// The hub's motion in a manoeuvre (null: the shaft turns steadily about a fixed axis).
+  const HubMotion* motion = nullptr;
 };
 
 struct InstantResult {
@@ -77,6 +123,13 @@ struct InstantResult {
 };
 
 InstantResult evaluate(const BladeAero& b, const InstantState& s, bool jacobian);
+
+/// Tip response at an instant: flap (Z) [m], lag (aft, -Y) [m], elastic torsion [rad].
+inline std::array<double, 3> tip_motion(const BladeAero& b, const InstantState& st) {
+  const double dth = control_pitch(st.c, st.psi) - b.modal->collective;
+  const Vector6d u = b.at->steady_tip + b.at->psi_tip * dth + b.at->G_tip * st.eta;
+  return {u(2), -u(1), u(3) - dth};
+}
 
 /// Per-station loads at one instant (for outputs: angle of attack, Mach, normal force, ...).
 std::vector<StationLoads> station_results(const BladeAero& b, const InstantState& s);

@@ -16,19 +16,23 @@ struct PointState {
 };
 
 /// Inertial force per length [N/m] and moment about the axis point [N m/m] of a section with
-/// undeformed inertia `in` (rotating-frame components) in the state p at rotor speed Omega:
-///   f = -[m x'' + w' x S + w x (w x S) + 2 O x (m x' + w x S) + O x (O x (m x + S))]
-///   m = -[S x (x'' + 2 O x x' + O x (O x x)) + I w' - w x (J w) - 2 w x (J O) - O x (J O)]
-/// with S = R S0, J = R J0 R', I = tr(J) 1 - J (d'Alembert loads of the material points x + R d0).
-void inertial(const Inertia& in, const PointState& p, double Omega, Vector3d& f, Vector3d& m) {
-  const Vector3d O(0, 0, Omega);
+/// undeformed inertia `in` (rotating-frame components) in the state p, the rotating frame turning at
+/// O (Omega z, plus a manoeuvre's hub rates) with rate dO and its origin accelerating at a0:
+///   f = -[m ax + (dw + dO) x S + w x (w x S) + 2 O x (w x S) + O x (O x S)]
+///   m = -[S x ax + I (dw + dO) - w x (J w) - 2 w x (J O) - O x (J O)]
+///   ax = x'' + 2 O x x' + O x (O x x) + dO x x + a0
+/// with S = R S0, J = R J0 R', I = tr(J) 1 - J (d'Alembert loads of the material points x + R d0; the
+/// J terms use I (a x b) = (J a) x b + a x (J b), which holds for any O).
+void inertial(const Inertia& in, const PointState& p, const FrameMotion& fm, Vector3d& f, Vector3d& m) {
+  const Vector3d& O = fm.O;
   const Vector3d S = p.R * in.S;
   const Matrix3d J = p.R * in.J * p.R.transpose();
   const Matrix3d I = J.trace() * Matrix3d::Identity() - J;
-  const Vector3d ax = p.a + 2.0 * O.cross(p.v) + O.cross(O.cross(p.x));
+  const Vector3d ax = p.a + 2.0 * O.cross(p.v) + O.cross(O.cross(p.x)) + fm.dO.cross(p.x) + fm.a;
   const Vector3d wS = p.w.cross(S);
-  f = -(in.m * ax + p.dw.cross(S) + p.w.cross(wS) + 2.0 * O.cross(wS) + O.cross(O.cross(S)));
-  m = -(S.cross(ax) + I * p.dw - p.w.cross(J * p.w) - 2.0 * p.w.cross(J * O) - O.cross(J * O));
+  const Vector3d alpha = p.dw + fm.dO;
+  f = -(in.m * ax + alpha.cross(S) + p.w.cross(wS) + 2.0 * O.cross(wS) + O.cross(O.cross(S)));
+  m = -(S.cross(ax) + I * alpha - p.w.cross(J * p.w) - 2.0 * p.w.cross(J * O) - O.cross(J * O));
 }
 
 Vector6d element_interp(const BeamSystem& sys, int e, const std::array<double, 3>& N, const Eigen::VectorXd& q) {
@@ -84,6 +88,7 @@ BladeLoads blade_loads(const BladeAero& b, const InstantState& st, const Eigen::
   const Eigen::VectorXd q = m.steady.q + m.Psi * dth + m.Phi * st.eta;
   const Eigen::VectorXd qd = W * (m.Psi * dth1 + m.Phi * st.deta);
   const Eigen::VectorXd qdd = W * W * (m.Psi * dth2 + m.Phi * eta2);
+  const FrameMotion fm = frame_motion(W, st.motion, st.psi);
 
   // Point loads (position, force, moment about the position) with their arc length.
   struct PointLoad {
@@ -109,7 +114,7 @@ BladeLoads blade_loads(const BladeAero& b, const InstantState& st, const Eigen::
     PointState ps{p.X + u.head<3>(), v.head<3>(), a.head<3>(), rt.R, rt.T * v.tail<3>(), rt.T * a.tail<3>()};
     Vector3d f, mm;
     const Inertia in = section_inertia(p.section, p.frame);
-    inertial(in, ps, W, f, mm);
+    inertial(in, ps, fm, f, mm);
     add_weight(in, rt.R, f, mm);
     double s = 0.0;
     for (int k = 0; k < 3; ++k) s += N[static_cast<std::size_t>(k)] * sys.nodes[sys.elements[p.element].nodes[k]].s;
@@ -127,7 +132,7 @@ BladeLoads blade_loads(const BladeAero& b, const InstantState& st, const Eigen::
     PointState ps{n.position + u.head<3>(), v.head<3>(), a.head<3>(), rt.R, rt.T * v.tail<3>(), rt.T * a.tail<3>()};
     Vector3d f, mm;
     const Inertia in{body.m, body.S, body.J};
-    inertial(in, ps, W, f, mm);
+    inertial(in, ps, fm, f, mm);
     add_weight(in, rt.R, f, mm);
     // At the node itself: counted outboard of the cut at that node's element start (cuts sit at the
     // first node of each element); a lump at a hinge's outboard half is outboard of the hinge cut.

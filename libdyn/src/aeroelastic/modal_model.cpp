@@ -83,7 +83,28 @@ ModalModel build_modal_model(const BeamSystem& sys, double omega, const SteadyLo
   // The weight on the undeformed blade (sys.M, as its mean in the steady state's dead loads): the
   // turn of the mass offsets by the deflection changes it at second order only.
   for (int k = 0; k < 3; ++k) m.gravity_modal.col(k) = m.Phi.transpose() * (sys.M * translation_field(sys, Vector3d::Unit(k)));
+  m.field_modal.resize(n, 9);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m.field_modal.col(3 * i + j) = m.Phi.transpose() * (sys.M * linear_field(sys, i, j));
   return m;
+}
+
+Eigen::VectorXd linear_field(const BeamSystem& sys, int i, int j) {
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(sys.dofs);
+  // Skew part of e_i e_j': (e_i e_j' - e_j e_i') / 2, axial vector (K32, K13, K21).
+  Vector3d axial = Vector3d::Zero();
+  if (i != j) {
+    Matrix3d K = Matrix3d::Zero();
+    K(i, j) = 0.5;
+    K(j, i) = -0.5;
+    axial << K(2, 1), K(0, 2), K(1, 0);
+  }
+  for (const BeamNode& nd : sys.nodes) {
+    if (nd.dof[i] >= 0) v(nd.dof[i]) = nd.position(j);
+    for (int c = 0; c < 3; ++c)
+      if (nd.dof[3 + c] >= 0) v(nd.dof[3 + c]) = axial(c);
+  }
+  return v;
 }
 
 Eigen::VectorXd translation_field(const BeamSystem& sys, const Vector3d& a) {

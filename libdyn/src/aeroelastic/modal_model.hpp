@@ -36,6 +36,10 @@ struct ModalModel {
   /// Phi' M0 G_k: modal forces per unit acceleration of gravity along the rotating x, y, z axes (G_k
   /// the rigid translation along axis k, M0 the undeformed mass: the nodal weight is M0 G) [kg].
   Eigen::Matrix<double, Eigen::Dynamic, 3> gravity_modal;
+  /// Phi' M0 F_ij: modal forces per unit entry A_ij of a linear acceleration field a(x) = A x on the
+  /// undeformed blade (column 3 i + j; F_ij translates each node by e_i x_j and turns it by the axial
+  /// vector of the skew part of e_i e_j'), for the hub motion of manoeuvres [kg m].
+  Eigen::Matrix<double, Eigen::Dynamic, 9> field_modal;
   std::vector<Mode> modes;      // the modes kept, for reports
   int pitch_spring = -1;        // index into sys.springs of the pitch link
   int size() const { return static_cast<int>(Phi.cols()); }
@@ -59,6 +63,10 @@ ModalModel build_modal_model(const BeamSystem& sys, double omega, const SteadyLo
 /// The rigid translation `a` of every node as a DOF vector (rotations zero): M times it is the nodal
 /// load of a uniform acceleration field, e.g. the weight M G of the blade for a = g [m/s^2].
 Eigen::VectorXd translation_field(const BeamSystem& sys, const Vector3d& a);
+
+/// The linear field a(x) = A x with A = e_i e_j' as a DOF vector (translations e_i x_j at each node
+/// position x, rotations the axial vector of A's skew part: a rigid rotation's field where A is skew).
+Eigen::VectorXd linear_field(const BeamSystem& sys, int i, int j);
 
 /// Modal coordinates of a DOF displacement vector in the model's basis (M-orthogonal projection).
 Eigen::VectorXd project(const ModalModel& m, const Eigen::VectorXd& dq);

@@ -230,7 +230,7 @@ Eigen::VectorXd PeriodicProblem::residual(const PeriodicSolution& s, const Evalu
     Rx = rt * xbasis_.P().transpose();
   }
   const Eigen::VectorXd Rt = trim_residual(trim_, ev.means, s.c, blade_.thrust_scale, blade_.env.radius,
-                                           blade_.env.density, blade_.env.V);
+                                           blade_.env.density, flight_speed(blade_.env, s.c.shaft));
   Eigen::VectorXd out(n_ * NH + nx_ * NX + Rt.size());
   out << Eigen::Map<const Eigen::VectorXd>(Rs.data(), Rs.size()), Eigen::Map<const Eigen::VectorXd>(Rx.data(), Rx.size()), Rt;
   return out;
@@ -381,14 +381,14 @@ PeriodicSolution PeriodicProblem::solve(PeriodicSolution s, bool keep_jacobian) 
     if (nu > 0) {
       // Trim rows: the trim residual is a function of the means (and the controls).
       const Eigen::VectorXd t0 = trim_residual(trim_, ev.means, s.c, blade_.thrust_scale, blade_.env.radius,
-                                               blade_.env.density, blade_.env.V);
+                                               blade_.env.density, flight_speed(blade_.env, s.c.shaft));
       Eigen::MatrixXd dt(nu, kMeans);
       for (int k = 0; k < kMeans; ++k) {
         Eigen::Matrix<double, kMeans, 1> mp = ev.means;
         const double hstep = 1e-7 * std::max({1.0, std::abs(mp(k)), blade_.thrust_scale * 1e-6});
         mp(k) += hstep;
         dt.col(k) = (trim_residual(trim_, mp, s.c, blade_.thrust_scale, blade_.env.radius, blade_.env.density,
-                                   blade_.env.V) - t0) / hstep;
+                                   flight_speed(blade_.env, s.c.shaft)) - t0) / hstep;
       }
       J.block(ns + nxs, 0, nu, ns) = dt * ME;
       if (nxs) J.block(ns + nxs, ns, nu, nxs) = dt * MX;

@@ -8,182 +8,246 @@
 #include "cbm/error.hpp"
 
 namespace cbm::dyn::detail {
+namespace {
 
-MarchResult march_to_periodic(const PeriodicProblem& pb, const Controls& c, double ct_guess, const TimeMarchOptions& o,
-                              const UnsteadySections* sections) {
-  const BladeAero& b = pb.blade();
-  const ModalModel& m = *b.modal;
-  const InflowModel& inflow = *b.inflow;
-  const int N = pb.blades(), n = m.size(), nx = inflow.size();
-  const int steps = std::max(4 * N, (o.steps_per_rev + N - 1) / N * N);
-  const double h = 2.0 * std::numbers::pi / steps;
-  const double W = m.omega;
-  const RotorFlow flow = rotor_flow(b.env, c.shaft);
+constexpr int kBladeNewton = 8;         // Newton iterations of one blade's step
+// Scaled displacement change (over R) that ends a blade's Newton, and the change of blades and
+// inflow that ends the sweeps: far below the step's own error (O(h^2), ~1e-5 at 1 deg steps) and
+// the march's convergence measures (1e-7), so the iterations add nothing to the error.
+constexpr double kBladeStepTolerance = 1e-12;
+constexpr double kSweepTolerance = 1e-10;
+constexpr double kInflowStepFraction = 1e-7;    // finite-difference step of the inflow Jacobians [-]
 
-  // Scale of each mode for the convergence measure (as the harmonic balance).
-  const PeriodicSolution start = pb.initial(c, ct_guess);
-  Eigen::VectorXd x = nx ? Eigen::VectorXd(start.X.col(0)) : Eigen::VectorXd();
-  std::vector<Eigen::VectorXd> eta(N, Eigen::VectorXd::Zero(n)), deta(N, Eigen::VectorXd::Zero(n)),
-      dd(N, Eigen::VectorXd::Zero(n));
-  std::vector<Eigen::PartialPivLU<Eigen::MatrixXd>> lu(N);
-
-  // Every blade's unsteady sections march with it: each evaluation of a step starts again from the
-  // states at the step's start; they move on when the step is done.
-  std::vector<MarchSections> marching;
-  if (sections)
-    for (int k = 0; k < N; ++k) marching.emplace_back(*sections, h);
-  auto state = [&](int blade, double psi0, const Eigen::VectorXd& e, const Eigen::VectorXd& de, const Eigen::VectorXd& xs) {
-    InstantState s;
-    s.psi = psi0 + 2.0 * std::numbers::pi * blade / N;
-    s.eta = e;
-    s.deta = de;
-    s.x = xs;
-    s.c = c;
-    if (!marching.empty()) s.coefficients = &marching[static_cast<std::size_t>(blade)];
-    return s;
-  };
-  for (int k = 0; k < static_cast<int>(marching.size()); ++k)
-    marching[static_cast<std::size_t>(k)].start(station_flows(b, state(k, 0.0, eta[k], deta[k], x)));
-  auto accel_residual = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& e, const Eigen::VectorXd& de,
-                            const Eigen::VectorXd& Q) { return W * W * a + W * m.D * de + m.lambda.cwiseProduct(e) - Q; };
-
-  // Initial accelerations.
-  for (int k = 0; k < N; ++k) {
-    const InstantResult r = evaluate(b, state(k, 0.0, eta[k], deta[k], x), false);
-    dd[k] = (r.Q - W * m.D * deta[k] - m.lambda.cwiseProduct(eta[k])) / (W * W);
+/// Newton on the inflow states: r(x) = 0 with a forward-difference Jacobian.
+template <class Residual>
+Eigen::VectorXd solve_inflow(Eigen::VectorXd x, int iterations, const Residual& residual) {
+  const Eigen::Index nx = x.size();
+  for (int it = 0; it < iterations; ++it) {
+    const Eigen::VectorXd r = residual(x);
+    Eigen::MatrixXd Jx(nx, nx);
+    for (Eigen::Index c = 0; c < nx; ++c) {
+      Eigen::VectorXd xp = x;
+      const double hs = kInflowStepFraction * std::max(1e-2, std::abs(x(c)));
+      xp(c) += hs;
+      Jx.col(c) = (residual(xp) - r) / hs;
+    }
+    const Eigen::VectorXd dx = -Jx.partialPivLu().solve(r);
+    x += dx;
+    if (dx.cwiseAbs().maxCoeff() < 1e-14) break;
   }
-  Eigen::VectorXd tau = Eigen::VectorXd::Zero(nx);
-  for (int k = 0; k < N; ++k) tau += evaluate(b, state(k, 0.0, eta[k], deta[k], x), false).F;
+  return x;
+}
 
-  MarchResult out;
-  const FourierBasis& basis = pb.basis();
-  const FourierBasis& xb = pb.inflow_basis();
-  Eigen::MatrixXd prevE = Eigen::MatrixXd::Zero(n, basis.size());
-  Eigen::VectorXd scale = Eigen::VectorXd::Zero(n);
+}  // namespace
+
+Eigen::VectorXd mode_scales(const BladeAero& b) {
+  const ModalModel& m = *b.modal;
+  Eigen::VectorXd scale = Eigen::VectorXd::Zero(m.size());
   for (const BeamNode& nd : b.sys->nodes)
     for (int cc = 0; cc < 6; ++cc)
       if (nd.dof[cc] >= 0)
-        for (int i = 0; i < n; ++i)
+        for (int i = 0; i < m.size(); ++i)
           scale(i) = std::max(scale(i), (cc < 3 ? 1.0 / b.env.radius : 1.0) * std::abs(m.Phi(nd.dof[cc], i)));
+  return scale;
+}
 
+RotorMarch::RotorMarch(const PeriodicProblem& pb, const Controls& c, double ct_guess, const TimeMarchOptions& o,
+                       const UnsteadySections* sections)
+    : pb_(pb), b_(pb.blade()), o_(o), c_(c) {
+  N_ = pb.blades();
+  n_ = b_.modal->size();
+  nx_ = b_.inflow->size();
+  steps_ = std::max(4 * N_, (o.steps_per_rev + N_ - 1) / N_ * N_);
+  h_ = 2.0 * std::numbers::pi / steps_;
+  const PeriodicSolution start = pb.initial(c, ct_guess);
+  x_ = nx_ ? Eigen::VectorXd(start.X.col(0)) : Eigen::VectorXd();
+  eta_.assign(static_cast<std::size_t>(N_), Eigen::VectorXd::Zero(n_));
+  deta_ = eta_;
+  dd_ = eta_;
+  lu_.resize(static_cast<std::size_t>(N_));
+  // Every blade's unsteady sections march with it: each evaluation of a step starts again from the
+  // states at the step's start; they move on when the step is done.
+  if (sections)
+    for (int k = 0; k < N_; ++k) marching_.emplace_back(*sections, h_);
+  initial_accelerations();
+}
+
+void RotorMarch::start_from(const PeriodicSolution& s) {
+  c_ = s.c;
+  for (int k = 0; k < N_; ++k) {
+    const InstantState st = pb_.instant_at(s, psi_ + 2.0 * std::numbers::pi * k / N_);
+    eta_[static_cast<std::size_t>(k)] = st.eta;
+    deta_[static_cast<std::size_t>(k)] = st.deta;
+    if (k == 0 && nx_) x_ = st.x;
+  }
+  x_rate_.resize(0);
+  initial_accelerations();
+}
+
+InstantState RotorMarch::state_at(int blade, double psi, const Eigen::VectorXd& e, const Eigen::VectorXd& de,
+                                  const Eigen::VectorXd& xs, const Controls& c, const HubMotion* motion) const {
+  InstantState s;
+  s.psi = psi + 2.0 * std::numbers::pi * blade / N_;
+  s.eta = e;
+  s.deta = de;
+  s.x = xs;
+  s.c = c;
+  s.motion = motion;
+  if (!marching_.empty()) s.coefficients = &marching_[static_cast<std::size_t>(blade)];
+  return s;
+}
+
+InstantState RotorMarch::state(int blade) const {
+  const auto k = static_cast<std::size_t>(blade);
+  return state_at(blade, psi_, eta_[k], deta_[k], x_, c_, motion_);
+}
+
+void RotorMarch::initial_accelerations() {
+  const ModalModel& m = *b_.modal;
+  const double W = m.omega;
+  for (int k = 0; k < static_cast<int>(marching_.size()); ++k)
+    marching_[static_cast<std::size_t>(k)].start(station_flows(b_, state(k)));
+  tau_ = Eigen::VectorXd::Zero(nx_);
+  for (int k = 0; k < N_; ++k) {
+    const auto kk = static_cast<std::size_t>(k);
+    const InstantResult r = evaluate(b_, state(k), false);
+    dd_[kk] = (r.Q - W * m.D * deta_[kk] - m.lambda.cwiseProduct(eta_[kk])) / (W * W);
+    tau_ += r.F;
+  }
+}
+
+void RotorMarch::step(const Controls& c1, const HubMotion* motion1) {
+  const ModalModel& m = *b_.modal;
+  const InflowModel& inflow = *b_.inflow;
+  const double W = m.omega, h = h_;
+  const RotorFlow flow = rotor_flow(b_.env, c1.shaft);
+  const Eigen::VectorXd scale = mode_scales(b_);
+  const double psi1 = psi_ + h;
+  auto accel_residual = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& e, const Eigen::VectorXd& de,
+                            const Eigen::VectorXd& Q) { return W * W * a + W * m.D * de + m.lambda.cwiseProduct(e) - Q; };
+  std::vector<Eigen::VectorXd> a(dd_), e1(static_cast<std::size_t>(N_)), de1(static_cast<std::size_t>(N_));
+  auto newmark = [&](std::size_t k) {
+    e1[k] = eta_[k] + h * deta_[k] + 0.25 * h * h * (dd_[k] + a[k]);
+    de1[k] = deta_[k] + 0.5 * h * (dd_[k] + a[k]);
+  };
+  // Inflow predictor: the last step's rate carried on (the sweeps then start near the answer).
+  Eigen::VectorXd x1 = x_, tau1 = tau_;
+  if (nx_ && inflow.dynamic() && x_rate_.size() == nx_) x1 += h * x_rate_;
+  for (int sweep = 0; sweep < o_.max_sweeps; ++sweep) {
+    tau1.setZero();
+    for (int k = 0; k < N_; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      const bool refresh = j_ % o_.jacobian_every == 0 && sweep == 0;
+      Eigen::VectorXd F_last;  // the inflow forcing of the last evaluation
+      bool settled = false;
+      for (int it = 0; it < kBladeNewton; ++it) {
+        newmark(kk);
+        const InstantResult r = evaluate(b_, state_at(k, psi1, e1[kk], de1[kk], x1, c1, motion1), refresh && it == 0);
+        F_last = r.F;
+        if (refresh && it == 0) {
+          const Eigen::MatrixXd J = W * W * Eigen::MatrixXd::Identity(n_, n_) + 0.5 * h * (W * m.D - r.Q_deta) +
+                                    0.25 * h * h * (Eigen::MatrixXd(m.lambda.asDiagonal()) - r.Q_eta);
+          lu_[kk].compute(J);
+        }
+        const Eigen::VectorXd da = -lu_[kk].solve(accel_residual(a[kk], e1[kk], de1[kk], r.Q));
+        a[kk] += da;
+        const double d = (0.25 * h * h * da).cwiseProduct(scale).cwiseAbs().maxCoeff();
+        if (d < kBladeStepTolerance) {
+          settled = true;
+          break;
+        }
+      }
+      newmark(kk);
+      // Settled: the last evaluation's state is the step's to within the tolerance, and so is its
+      // forcing; otherwise evaluate again at the final state.
+      if (nx_) tau1 += settled ? F_last : evaluate(b_, state_at(k, psi1, e1[kk], de1[kk], x1, c1, motion1), false).F;
+    }
+    if (!inflow.dynamic()) break;
+    // Trapezoidal inflow step with the new forcing: M (x1 - x)/h = (f(x) + f(x1))/2, f = tau - g.
+    const Eigen::VectorXd z = Eigen::VectorXd::Zero(nx_);
+    const Eigen::VectorXd f0 = -inflow.residual(x_, z, tau_, flow);
+    const Eigen::VectorXd xn = solve_inflow(x1, 6, [&](const Eigen::VectorXd& xv) {
+      return Eigen::VectorXd(inflow.mass() * (xv - x_) / h + 0.5 * (inflow.residual(xv, z, tau1, flow) - f0));
+    });
+    const double dxn = (xn - x1).cwiseAbs().maxCoeff();
+    x1 = xn;
+    // The blades were solved with the inflow before this update: when it moved by less than the
+    // tolerance, they are the step's to within it (another sweep would change them by as little).
+    if (dxn < kSweepTolerance) break;
+  }
+  for (int k = 0; k < N_; ++k) {
+    const auto kk = static_cast<std::size_t>(k);
+    eta_[kk] = e1[kk];
+    deta_[kk] = de1[kk];
+    dd_[kk] = a[kk];
+    if (!marching_.empty()) marching_[kk].commit();
+  }
+  if (nx_) x_rate_ = (x1 - x_) / h;
+  x_ = x1;
+  tau_ = tau1;
+  c_ = c1;
+  motion_ = motion1;
+  psi_ = psi1;
+  ++j_;
+}
+
+void RotorMarch::settle_algebraic_inflow(const Eigen::VectorXd& tau_mean) {
+  const InflowModel& inflow = *b_.inflow;
+  if (inflow.dynamic() || !nx_) return;
+  const RotorFlow flow = rotor_flow(b_.env, c_.shaft);
+  const Eigen::VectorXd z = Eigen::VectorXd::Zero(nx_);
+  x_ = solve_inflow(x_, 20, [&](const Eigen::VectorXd& xv) { return inflow.residual(xv, z, tau_mean, flow); });
+}
+
+MarchResult march_to_periodic(const PeriodicProblem& pb, const Controls& c, double ct_guess, const TimeMarchOptions& o,
+                              const UnsteadySections* sections, RotorMarch* march) {
+  RotorMarch own(pb, c, ct_guess, o, sections);
+  RotorMarch& rm = march ? *march : own;
+  const BladeAero& b = pb.blade();
+  const int n = b.modal->size(), nx = b.inflow->size(), steps = rm.steps();
+  const Eigen::VectorXd scale = mode_scales(b);
+  const PeriodicSolution start = pb.initial(c, ct_guess);
+  const FourierBasis& basis = pb.basis();
+  const FourierBasis& xb = pb.inflow_basis();
+  // Fourier coefficients of samples at psi_j = 2 pi j / steps on a basis (cos and sin doubled).
+  auto harmonics = [&](const Eigen::MatrixXd& samples, const FourierBasis& fb) {
+    Eigen::MatrixXd E = Eigen::MatrixXd::Zero(samples.rows(), fb.size());
+    for (int j = 0; j < steps; ++j) {
+      const Eigen::RowVectorXd bj = fb.basis_at(2.0 * std::numbers::pi * j / steps);
+      for (int i = 0; i < fb.size(); ++i) E.col(i) += samples.col(j) * bj(i) * (i == 0 ? 1.0 : 2.0) / steps;
+    }
+    return E;
+  };
+
+  MarchResult out;
+  Eigen::MatrixXd prevE = Eigen::MatrixXd::Zero(n, basis.size());
   for (int rev = 0; rev < o.max_revolutions; ++rev) {
-    Eigen::MatrixXd samples(n, steps);        // blade 0 eta at psi_j
+    Eigen::MatrixXd samples(n, steps);  // blade 0 eta at psi_j
     Eigen::MatrixXd xsamples(std::max(nx, 1), steps);
     Eigen::VectorXd tau_mean = Eigen::VectorXd::Zero(nx);
     for (int j = 0; j < steps; ++j) {
-      const double psi = 2.0 * std::numbers::pi * j / steps;
-      samples.col(j) = eta[0];
-      if (nx) xsamples.col(j) = x;
-      tau_mean += tau / steps;
-      const double psi1 = psi + h;
-      // Predictors.
-      std::vector<Eigen::VectorXd> a(N), e1(N), de1(N);
-      for (int k = 0; k < N; ++k) {
-        a[k] = dd[k];
-        e1[k] = eta[k] + h * deta[k] + 0.25 * h * h * (dd[k] + a[k]);
-        de1[k] = deta[k] + 0.5 * h * (dd[k] + a[k]);
-      }
-      Eigen::VectorXd x1 = x, tau1 = tau;
-      for (int outer = 0; outer < 20; ++outer) {
-        double change = 0.0;
-        tau1.setZero();
-        for (int k = 0; k < N; ++k) {
-          const bool refresh = j % o.jacobian_every == 0 && outer == 0;
-          for (int it = 0; it < 8; ++it) {
-            e1[k] = eta[k] + h * deta[k] + 0.25 * h * h * (dd[k] + a[k]);
-            de1[k] = deta[k] + 0.5 * h * (dd[k] + a[k]);
-            const InstantResult r = evaluate(b, state(k, psi1, e1[k], de1[k], x1), refresh && it == 0);
-            if (refresh && it == 0) {
-              const Eigen::MatrixXd J = W * W * Eigen::MatrixXd::Identity(n, n) + 0.5 * h * (W * m.D - r.Q_deta) +
-                                        0.25 * h * h * (Eigen::MatrixXd(m.lambda.asDiagonal()) - r.Q_eta);
-              lu[k].compute(J);
-            }
-            const Eigen::VectorXd res = accel_residual(a[k], e1[k], de1[k], r.Q);
-            const Eigen::VectorXd da = -lu[k].solve(res);
-            a[k] += da;
-            const double d = (0.25 * h * h * da).cwiseProduct(scale).cwiseAbs().maxCoeff();
-            change = std::max(change, d);
-            if (d < 1e-13) break;
-          }
-          e1[k] = eta[k] + h * deta[k] + 0.25 * h * h * (dd[k] + a[k]);
-          de1[k] = deta[k] + 0.5 * h * (dd[k] + a[k]);
-          if (nx) tau1 += evaluate(b, state(k, psi1, e1[k], de1[k], x1), false).F;
-        }
-        if (!inflow.dynamic()) break;
-        // Trapezoidal inflow step with the new forcing: M (x1 - x)/h = (f(x) + f(x1))/2, f = tau - g.
-        const Eigen::VectorXd z = Eigen::VectorXd::Zero(nx);
-        const Eigen::VectorXd f0 = -inflow.residual(x, z, tau, flow);
-        Eigen::VectorXd xn = x1;
-        for (int it = 0; it < 6; ++it) {
-          const Eigen::VectorXd f1 = -inflow.residual(xn, z, tau1, flow);
-          const Eigen::VectorXd r = inflow.mass() * (xn - x) / h - 0.5 * (f0 + f1);
-          Eigen::MatrixXd Jx(nx, nx);
-          for (int cc = 0; cc < nx; ++cc) {
-            Eigen::VectorXd xp = xn;
-            const double hs = 1e-7 * std::max(1e-2, std::abs(xn(cc)));
-            xp(cc) += hs;
-            const Eigen::VectorXd f1p = -inflow.residual(xp, z, tau1, flow);
-            Jx.col(cc) = (inflow.mass() * (xp - x) / h - 0.5 * (f0 + f1p) - r) / hs;
-          }
-          const Eigen::VectorXd dx = -Jx.partialPivLu().solve(r);
-          xn += dx;
-          if (dx.cwiseAbs().maxCoeff() < 1e-14) break;
-        }
-        const double dxn = (xn - x1).cwiseAbs().maxCoeff();
-        x1 = xn;
-        if (dxn < 1e-12 && change < 1e-12) break;
-      }
-      for (int k = 0; k < N; ++k) {
-        eta[k] = e1[k];
-        deta[k] = de1[k];
-        dd[k] = a[k];
-        if (!marching.empty()) marching[static_cast<std::size_t>(k)].commit();
-      }
-      x = x1;
-      tau = tau1;
+      samples.col(j) = rm.eta(0);
+      if (nx) xsamples.col(j) = rm.x();
+      tau_mean += rm.tau() / steps;
+      rm.step(c);
     }
-    // Harmonics of blade 0 over this revolution.
-    Eigen::MatrixXd E = Eigen::MatrixXd::Zero(n, basis.size());
-    for (int j = 0; j < steps; ++j) {
-      const Eigen::RowVectorXd bj = basis.basis_at(2.0 * std::numbers::pi * j / steps);
-      for (int i = 0; i < basis.size(); ++i) E.col(i) += samples.col(j) * bj(i) * (i == 0 ? 1.0 : 2.0) / steps;
-    }
+    const Eigen::MatrixXd E = harmonics(samples, basis);
     double change = 0.0;
     for (int i = 0; i < n; ++i) change = std::max(change, (E.row(i) - prevE.row(i)).cwiseAbs().maxCoeff() * scale(i));
     prevE = E;
     out.revolutions = rev + 1;
     out.change = change;
-    if (!inflow.dynamic() && nx) {
-      // Algebraic inflow: g(x) = mean forcing of the revolution (Newton on the small system).
-      for (int it = 0; it < 20; ++it) {
-        const Eigen::VectorXd z = Eigen::VectorXd::Zero(nx);
-        const Eigen::VectorXd r = inflow.residual(x, z, tau_mean, flow);
-        Eigen::MatrixXd Jx(nx, nx);
-        for (int cc = 0; cc < nx; ++cc) {
-          Eigen::VectorXd xp = x;
-          const double hs = 1e-7 * std::max(1e-2, std::abs(x(cc)));
-          xp(cc) += hs;
-          Jx.col(cc) = (inflow.residual(xp, z, tau_mean, flow) - r) / hs;
-        }
-        const Eigen::VectorXd dx = -Jx.partialPivLu().solve(r);
-        x += dx;
-        if (dx.cwiseAbs().maxCoeff() < 1e-14) break;
-      }
-      change = std::max(change, 0.0);
-    }
+    // Algebraic inflow: g(x) = mean forcing of the revolution.
+    rm.settle_algebraic_inflow(tau_mean);
     if (rev > 2 && change < o.tolerance) {
       out.solution = start;
       out.solution.E = E;
       Eigen::MatrixXd X = Eigen::MatrixXd::Zero(nx, xb.size());
       if (nx) {
-        if (inflow.dynamic()) {
-          for (int j = 0; j < steps; ++j) {
-            const Eigen::RowVectorXd bj = xb.basis_at(2.0 * std::numbers::pi * j / steps);
-            for (int i = 0; i < xb.size(); ++i) X.col(i) += xsamples.col(j) * bj(i) * (i == 0 ? 1.0 : 2.0) / steps;
-          }
-        } else {
-          X.col(0) = x;
-        }
+        if (b.inflow->dynamic())
+          X = harmonics(xsamples, xb);
+        else
+          X.col(0) = rm.x();
       }
       out.solution.X = X;
       out.solution.c = c;

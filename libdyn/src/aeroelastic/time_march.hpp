@@ -1,12 +1,14 @@
 #pragma once
-// Time marching of all N blades and the inflow states to a periodic state: the check of the harmonic
-// balance. Newmark average acceleration (trapezoidal, second order, no numerical damping) in azimuth for
-// every blade's modal equations, the trapezoidal rule for the dynamic inflow states, a block Gauss-Seidel
-// iteration between the blades and the inflow at each step (the blades' aerodynamic Jacobian refreshed
-// every few steps for the Newton iteration of each blade); algebraic inflow (uniform, linear) is
-// updated once per revolution from the mean thrust of the last one, as the harmonic balance keeps
-// its mean only. Converged when the harmonics of blade 0 change by less than the tolerance (scaled
-// tip displacement over R) from one revolution to the next.
+// Time marching of all N blades and the inflow states: the check of the harmonic balance, and the
+// manoeuvres. Newmark average acceleration (trapezoidal, second order, no numerical damping) in
+// azimuth for every blade's modal equations, the trapezoidal rule for the dynamic inflow states, a
+// block Gauss-Seidel iteration between the blades and the inflow at each step (the blades'
+// aerodynamic Jacobian refreshed every few steps for the Newton iteration of each blade); algebraic
+// inflow (uniform, linear) follows the mean thrust of the last revolution, as the harmonic balance
+// keeps its mean only. march_to_periodic: converged when the harmonics of blade 0 change by less
+// than the tolerance (scaled tip displacement over R) from one revolution to the next.
+#include <functional>
+
 #include "periodic.hpp"
 #include "unsteady_sections.hpp"
 
@@ -17,6 +19,55 @@ struct TimeMarchOptions {
   int max_revolutions = 300;
   double tolerance = 1e-7;
   int jacobian_every = 8;  // steps between refreshes of each blade's aerodynamic Jacobian
+  /// Gauss-Seidel sweeps blades <-> dynamic inflow per step, at most; 1: staggered (the blades with
+  /// the inflow extrapolated from the last step, then the inflow with their forcing), second order
+  /// like the step, at a quarter of the cost.
+  int max_sweeps = 20;
+};
+
+/// The state of every blade and of the inflow, stepped in azimuth. Steps per revolution: at least
+/// 4 N, a multiple of N (the blades then fall on the same grid).
+class RotorMarch {
+public:
+  /// From rest relative to the steady state (eta = 0) and the problem's initial inflow at ct_guess.
+  RotorMarch(const PeriodicProblem& problem, const Controls& c, double ct_guess, const TimeMarchOptions& options,
+             const UnsteadySections* sections);
+  /// From a periodic solution: every blade's modal state at its azimuth, the inflow states at psi = 0.
+  void start_from(const PeriodicSolution& s);
+
+  /// One step to psi + h with the controls and the hub motion at its end (null: none).
+  void step(const Controls& c1, const HubMotion* motion1 = nullptr);
+  /// Algebraic inflow: the states that balance the given mean forcing (no-op for dynamic inflow).
+  void settle_algebraic_inflow(const Eigen::VectorXd& tau_mean);
+
+  int steps() const { return steps_; }
+  double h() const { return h_; }
+  double psi() const { return psi_; }                  // azimuth of blade 0 [rad]
+  const Eigen::VectorXd& eta(int blade) const { return eta_[static_cast<std::size_t>(blade)]; }
+  const Eigen::VectorXd& tau() const { return tau_; }  // inflow forcing of all blades now
+  const Eigen::VectorXd& x() const { return x_; }
+  /// The state of a blade now (controls, hub motion and coefficients as at the last step).
+  InstantState state(int blade) const;
+  /// d^2 eta / dpsi^2 of a blade now.
+  const Eigen::VectorXd& accel(int blade) const { return dd_[static_cast<std::size_t>(blade)]; }
+
+private:
+  InstantState state_at(int blade, double psi, const Eigen::VectorXd& e, const Eigen::VectorXd& de,
+                        const Eigen::VectorXd& xs, const Controls& c, const HubMotion* motion) const;
+  void initial_accelerations();
+
+  const PeriodicProblem& pb_;
+  const BladeAero& b_;
+  TimeMarchOptions o_;
+  int N_ = 0, n_ = 0, nx_ = 0, steps_ = 0, j_ = 0;
+  double h_ = 0.0, psi_ = 0.0;
+  Controls c_;
+  const HubMotion* motion_ = nullptr;
+  std::vector<Eigen::VectorXd> eta_, deta_, dd_;
+  std::vector<Eigen::PartialPivLU<Eigen::MatrixXd>> lu_;
+  Eigen::VectorXd x_, tau_;
+  Eigen::VectorXd x_rate_;  // dx/dpsi of the last step (the inflow predictor)
+  std::vector<MarchSections> marching_;  // every blade's unsteady sections (empty: quasi-steady)
 };
 
 struct MarchResult {
@@ -26,7 +77,12 @@ struct MarchResult {
 };
 
 /// `sections` (may be null: quasi-steady): the unsteady airfoils, whose states march with every blade.
+/// `march` (may be null): the march to continue from (its state is left at the periodic state).
 MarchResult march_to_periodic(const PeriodicProblem& problem, const Controls& c, double ct_guess,
-                              const TimeMarchOptions& options, const UnsteadySections* sections = nullptr);
+                              const TimeMarchOptions& options, const UnsteadySections* sections = nullptr,
+                              RotorMarch* march = nullptr);
+
+/// Scale of each mode for the convergence measures: its largest tip-like DOF, displacements over R.
+Eigen::VectorXd mode_scales(const BladeAero& b);
 
 }  // namespace cbm::dyn::detail

@@ -15,6 +15,8 @@
 // radial part (radial drag of yawed flow, q = rho U^2 / 2, drag on U W), moment q c^2 cm about the
 // quarter chord; forces act at the quarter chord (the aerodynamic centre).
 #include <array>
+#include <cmath>
+#include <optional>
 
 #include <Eigen/Geometry>
 
@@ -49,12 +51,20 @@ struct AeroEnvironment {
   double radius = 1.0;           // R [m]
   double density = 1.225;        // [kg/m^3]
   double speed_of_sound = 340.3; // [m/s]
-  double V = 0.0;                // flight speed [m/s]
+  double V = 0.0;                // flight speed [m/s] (unless held_mu is set)
   double shaft = 0.0;            // alpha_s [rad]
   int blades = 1;
   TipLoss tip_loss = TipLoss::None;
   const AirfoilDistribution* airfoils = nullptr;
+  /// Set: the advance ratio is held and the speed follows the shaft angle, V = mu Omega R / cos(alpha_s)
+  /// (a propulsive trim at a given mu, FORMATS.md section 7).
+  std::optional<double> held_mu;
 };
+
+/// The flight speed at a shaft angle [m/s]: V, or mu Omega R / cos(alpha_s) with mu held.
+inline double flight_speed(const AeroEnvironment& env, double shaft) {
+  return env.held_mu ? *env.held_mu * env.omega * env.radius / std::cos(shaft) : env.V;
+}
 
 /// Where the aerodynamic centre is: radius over R and azimuth offset from the blade's azimuth, for
 /// the inflow lookup.

@@ -37,6 +37,10 @@ dyn::HoverResult analyse_hover(const RotorAnalysis& rotor, const dyn::HoverSpec&
                                const dyn::AeroelasticOptions& options = {});
 dyn::FlightResult analyse_flight(const RotorAnalysis& rotor, const dyn::FlightSpec& spec,
                                  const dyn::AeroelasticOptions& options = {});
+/// A manoeuvre from the rotor file's flight condition (dyn::analyse_manoeuvre).
+dyn::ManoeuvreResult analyse_manoeuvre(const RotorAnalysis& rotor, const dyn::FlightSpec& flight,
+                                       const dyn::ManoeuvreSpec& manoeuvre, const dyn::AeroelasticOptions& options = {},
+                                       const dyn::ManoeuvreOptions& march = {});
 
 /// Options shared by the modes and the fan plot (the `cbm modes` / `cbm fanplot` options).
 struct RotorModesOptions {

@@ -18,6 +18,7 @@
 
 #include "cbm/rotor/blade_axis.hpp"
 #include "cbm/dyn/aeroelastic.hpp"
+#include "cbm/dyn/manoeuvre.hpp"
 #include "cbm/dyn/rotor_model.hpp"
 
 namespace cbm::rotor {
@@ -58,6 +59,7 @@ struct RotorFile {
   std::optional<dyn::AeroelasticInputs> aeroelastic;  // blocks aero, air, inflow, rotation
   std::optional<dyn::HoverSpec> hover;
   std::optional<dyn::FlightSpec> flight;
+  std::optional<dyn::ManoeuvreSpec> manoeuvre;  // starts from `flight`
 };
 
 /// Reads and validates a rotor file. Paths inside are relative to the rotor file. Throws
