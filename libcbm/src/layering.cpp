@@ -1,4 +1,16 @@
 // Layers on a closed boundary by offsetting along mitred rays, with swallowtail trimming.
+//
+// One layer is laid in named phases (docs/section_meshing.md, "Layers"):
+//   coverage      the columns (boundary edges) the layer covers;
+//   corner ends   where the covered range ends at a corner, the end continued to the wall it meets;
+//   one step      every covered node moved by the thickness along its ray, the new level trimmed;
+//   meeting walls where the layer meets the opposite wall: the offset followed in steps, else the
+//                 one-step offset with the layer filling the smaller side of each crossing;
+//   checks        cells of no area dropped, inverted cells, cells that cross or overlap an error
+//                 naming the layer;
+//   new rays      nodes made by trimming get their own mitred ray for the next layers.
+// Every "same point", "no area" and "rounding" decision uses the one tolerance of the section
+// (geom_tolerance.hpp).
 #include "layering.hpp"
 
 #include <algorithm>
@@ -9,6 +21,7 @@
 
 #include "cbm/error.hpp"
 #include "cbm/cbm/geometry.hpp"
+#include "geom_tolerance.hpp"
 #include "polyline.hpp"
 
 namespace cbm::section::detail {
@@ -50,6 +63,19 @@ constexpr double kCornerEndTurnDeg = 30.0;
 // the end stays on its ray (a wall that runs away from the layer is no wall it meets).
 constexpr double kCornerEndReach = 8.0;
 
+// Mitres are capped where the boundary folds back on itself (a hairpin: 1 + cos(turn) below
+// 2 / kMitreCap^2) at this length in thicknesses, along the hairpin's bisector.
+constexpr double kMitreCap = 50.0;
+
+// Phase "meeting walls" in steps: at most this many steps, each at least the layer over
+// kMinStepsFraction, and a step moves no point more than half a column.
+constexpr int kMaxSteps = 2000;
+constexpr double kMinStepsFraction = 400.0;
+
+// Stepwise cells must tile the ring between two levels to this fraction of its area (anything else
+// counts material twice). Relative to the enclosed area, not geometric: the cells' own rounding.
+constexpr double kTilingRelative = 1e-6;
+
 // What to do where a crossing of the new level has enclosed area on both sides (the layer meets the
 // opposite wall): report it, or let the layer fill the smaller side (FORMATS.md section 1).
 enum class Pinch { Report, FillSmaller };
@@ -59,17 +85,16 @@ struct TrimResult {
   double s_near = 0.0;   // where (mid-s of a column next to it), for messages
 };
 
-// Removes the self-crossings of the closed level polyline given by the column ends (L, R): at each
-// crossing the loop that runs against the boundary's orientation (or has no area) is collapsed onto
-// the crossing point (the laminate fills it). `pos(id)` is the position of a point id; `make(X,
-// gone, reuse)` gives the id that replaces the points `gone`: `reuse` when it is an existing point
-// within rounding of X, else a new point at X. With Pinch::Report the first
-// crossing with area on both sides stops the trimming (`pinched`); with Pinch::FillSmaller the
-// smaller side is collapsed too.
+// Phase "trim": removes the self-crossings of the closed level polyline given by the column ends (L,
+// R): at each crossing the loop that runs against the boundary's orientation (or has no area) is
+// collapsed onto the crossing point (the laminate fills it). `pos(id)` is the position of a point id;
+// `make(X, gone, reuse)` gives the id that replaces the points `gone`: `reuse` when it is an existing
+// point within rounding of X, else a new point at X. With Pinch::Report the first crossing with area
+// on both sides stops the trimming (`pinched`); with Pinch::FillSmaller the smaller side is collapsed
+// too.
 template <class PosFn, class MakeFn>
 TrimResult trim_level(std::vector<int>& L, std::vector<int>& R, PosFn pos, MakeFn make, const std::vector<double>& smid,
-                      double sigma, double area_tol, double len_tol, Pinch pinch, const LayerItem& item,
-                      const std::string& who) {
+                      double sigma, const GeomTolerance& tol, Pinch pinch, const LayerItem& item, const std::string& who) {
   const int n = static_cast<int>(L.size());
   TrimResult out;
   for (int iter = 0;; ++iter) {
@@ -89,6 +114,7 @@ TrimResult trim_level(std::vector<int>& L, std::vector<int>& R, PosFn pos, MakeF
     for (int q = i + 1; q <= j; ++q) loop1.push_back(pts[q]);
     for (int q = j + 1; q < m + i + 1; ++q) loop2.push_back(pts[q % m]);
     const double a1 = sigma * signed_area(loop1), a2 = sigma * signed_area(loop2);
+    const double area_tol = tol.area;
     bool remove_first;
     if (a1 > area_tol && a2 > area_tol) {
       if (!out.pinched) {
@@ -115,7 +141,7 @@ TrimResult trim_level(std::vector<int>& L, std::vector<int>& R, PosFn pos, MakeF
     // give near-zero edges whose directions are noise.
     int x = -1;
     for (int q : {i, (i + 1) % m, j, (j + 1) % m})
-      if (x < 0 && (pts[q] - X).norm() <= len_tol) x = lp.v[q];
+      if (x < 0 && (pts[q] - X).norm() <= tol.length) x = lp.v[q];
     std::vector<int> removed;
     for (int q = 0; q < m; ++q)
       if (gone[q] && lp.v[q] != x) removed.push_back(lp.v[q]);
@@ -127,15 +153,6 @@ TrimResult trim_level(std::vector<int>& L, std::vector<int>& R, PosFn pos, MakeF
   }
   return out;
 }
-
-}  // namespace
-
-bool in_range(double s, double start, double end) {
-  if (start <= end) return s >= start && s <= end;
-  return s >= start || s <= end;
-}
-
-namespace {
 
 // Phase "corner ends" of one layer. Where the covered range ends at a corner of the level, the end of
 // the ply is not cut along the corner's ray (its bisector: a ply thicker than the first column is long
@@ -152,12 +169,13 @@ struct CornerEnd {
 
 template <class InwardFn>
 std::map<int, CornerEnd> corner_ends(const std::vector<int>& L, const std::vector<int>& R, const std::vector<char>& covered,
-                                     const std::vector<Vector2d>& pos, double t, double len_tol, InwardFn inward) {
+                                     const std::vector<Vector2d>& pos, double t, const GeomTolerance& tol, InwardFn inward) {
   std::map<int, CornerEnd> out;
   const int n = static_cast<int>(L.size());
   const LevelPolyline lp(L, R);
   const int m = static_cast<int>(lp.v.size());
   if (m < 3) return out;
+  const double len_tol = tol.length;
   const double cos_turn = std::cos(kCornerEndTurnDeg * std::numbers::pi / 180.0);
   for (int c = 0; c < n; ++c) {
     if (!covered[c]) continue;
@@ -204,414 +222,489 @@ std::map<int, CornerEnd> corner_ends(const std::vector<int>& L, const std::vecto
   return out;
 }
 
-}  // namespace
+// The layers of one closed boundary: the geometry they share (stations, rays, orientation, the
+// current level) and, while one layer is laid, that layer's state. `lay` runs the phases.
+class LayerStack {
+public:
+  LayerStack(NodeStore& store, const std::vector<Station>& base, const LayerItem& item, const GeomTolerance& tol);
+  void lay(const LayerInput& layer, int k, std::vector<Cell>& cells);
+  std::vector<int> inner_boundary() const;
 
-std::vector<int> lay_layers(NodeStore& store, const std::vector<Station>& base, const std::vector<LayerInput>& layers,
-                            const LayerItem& item, std::vector<Cell>& cells) {
-  const int n = static_cast<int>(base.size());
-  std::vector<Vector2d> bp;
-  for (const auto& st : base) bp.push_back(store.pos[st.node]);
-  const double sigma = signed_area(bp) < 0.0 ? -1.0 : 1.0;
-  double extent = 0.0;
-  for (const auto& p : bp) extent = std::max({extent, std::abs(p.x() - bp[0].x()), std::abs(p.y() - bp[0].y())});
-  const double area_tol = 1e-13 * extent * extent;
-  const double len_tol = 1e-9 * extent;  // points closer than this are the same point [m]
+private:
+  // Geometry of the boundary.
+  Vector2d inward(Vector2d d) const;
+  Vector2d mitre(const Vector2d& prev, const Vector2d& at, const Vector2d& next) const;
+  Vector2d mitre_at(const std::vector<Vector2d>& pts, int q, double reach) const;
+  double level_area(const std::vector<int>& L, const std::vector<int>& R) const;
 
-  // Inward unit normal of an edge direction: the interior lies right of a clockwise boundary.
-  auto inward = [&](Vector2d d) -> Vector2d {
-    d.normalize();
-    return sigma < 0.0 ? Vector2d(d.y(), -d.x()) : Vector2d(-d.y(), d.x());
-  };
-  // Mitre vector: its projection on both edge normals is 1, so the layer keeps its thickness on both
-  // sides of a corner. Capped where the boundary folds back on itself (hairpin).
-  auto mitre = [&](const Vector2d& prev, const Vector2d& at, const Vector2d& next) -> Vector2d {
-    const Vector2d n1 = inward(at - prev), n2 = inward(next - at);
-    const double c = 1.0 + n1.dot(n2);
-    if (c < 2.0 / 2500.0) {
-      const Vector2d b = (at - prev).normalized() - (next - at).normalized();
-      return b.norm() > 0.0 ? Vector2d(50.0 * b.normalized()) : n1;
-    }
-    return (n1 + n2) / c;
-  };
-  // Mitre at vertex q of a closed polyline, from its nearest neighbours farther away than `reach`
-  // (at least rounding-level edges are skipped).
-  auto mitre_at = [&](const std::vector<Vector2d>& pts, int q, double reach) -> Vector2d {
-    const int m = static_cast<int>(pts.size());
-    const Vector2d& p = pts[q];
-    reach = std::max(reach, len_tol);
-    int a = (q - 1 + m) % m, z = (q + 1) % m;
-    for (int g = 0; g < m && (pts[a] - p).norm() <= reach; ++g) a = (a - 1 + m) % m;
-    for (int g = 0; g < m && (pts[z] - p).norm() <= reach; ++g) z = (z + 1) % m;
-    return mitre(pts[a], p, pts[z]);
-  };
+  // Phases of one layer.
+  bool coverage(const LayerSpec& ls);
+  TrimResult one_step(Pinch pinch);
+  void meeting_walls_in_steps(double s_near);
+  double check_cells();
+  void check_tiling(double inside, double s_near);
+  void new_rays();
 
-  std::map<int, std::pair<int, double>> on_ray;  // node -> (ray, depth [m]) used to offset it
+  // Helpers of the phases.
+  int offset_node(int node, double depth);
+  void add_cell(int c, const std::vector<int>& nodes);
+  void rollback();
+
+  NodeStore& store_;
+  const std::vector<Station>& base_;
+  const LayerItem& item_;
+  const GeomTolerance tol_;
+  int n_ = 0;
+  std::vector<Vector2d> bp_;                      // base positions [m]
+  double sigma_ = 1.0;                            // orientation of the boundary (-1: clockwise)
+  std::map<int, std::pair<int, double>> on_ray_;  // node -> (ray, depth [m]) used to offset it
+  std::vector<double> smid_, theta1_;             // per column: mid-s, direction [deg]
+  std::vector<int> L_, R_;                        // current level: column ends
+
+  // The layer being laid.
+  const LayerInput* layer_ = nullptr;
+  std::string who_;
+  std::vector<char> covered_;
+  std::size_t pos0_ = 0, rays0_ = 0;  // store sizes before the layer, for rollback
+  std::vector<int> NL_, NR_;          // the new level
+  std::vector<Cell> cells_;
+  std::vector<int> cell_column_;
+  std::size_t biggest_fan_ = 0;       // largest loop collapsed onto one crossing point
+};
+
+LayerStack::LayerStack(NodeStore& store, const std::vector<Station>& base, const LayerItem& item, const GeomTolerance& tol)
+    : store_(store), base_(base), item_(item), tol_(tol), n_(static_cast<int>(base.size())) {
+  for (const auto& st : base) bp_.push_back(store.pos[st.node]);
+  sigma_ = signed_area(bp_) < 0.0 ? -1.0 : 1.0;
+  const int n = n_;
   for (int i = 0; i < n; ++i) {
-    const int r = store.add_ray(bp[i], mitre(bp[(i - 1 + n) % n], bp[i], bp[(i + 1) % n]));
+    const int r = store.add_ray(bp_[i], mitre(bp_[(i - 1 + n) % n], bp_[i], bp_[(i + 1) % n]));
     store.attach(base[i].node, r, 0.0);
-    on_ray[base[i].node] = {r, 0.0};
+    on_ray_[base[i].node] = {r, 0.0};
   }
-  std::vector<double> smid(n), theta1(n);
+  smid_.resize(n), theta1_.resize(n);
   for (int c = 0; c < n; ++c) {
     double ds = base[(c + 1) % n].s - base[c].s;
     ds -= std::round(ds);  // wrap into [-0.5, 0.5]
     double sm = base[c].s + 0.5 * ds;
-    smid[c] = sm - std::floor(sm);
-    const Vector2d d = bp[(c + 1) % n] - bp[c];
+    smid_[c] = sm - std::floor(sm);
+    const Vector2d d = bp_[(c + 1) % n] - bp_[c];
     double th = std::atan2(d.y(), d.x()) * 180.0 / std::numbers::pi;
-    theta1[c] = th < 0.0 ? th + 360.0 : th;
+    theta1_[c] = th < 0.0 ? th + 360.0 : th;
   }
-  auto level_area = [&](const std::vector<int>& L, const std::vector<int>& R) {
-    const LevelPolyline lp(L, R);
-    if (lp.v.size() < 3) return 0.0;
-    std::vector<Vector2d> q;
-    for (int v : lp.v) q.push_back(store.pos[v]);
-    return sigma * signed_area(q);
-  };
+  L_.resize(n), R_.resize(n);
+  for (int c = 0; c < n; ++c) L_[c] = base[c].node, R_[c] = base[(c + 1) % n].node;
+}
 
-  std::vector<int> L(n), R(n);
-  for (int c = 0; c < n; ++c) L[c] = base[c].node, R[c] = base[(c + 1) % n].node;
+// Inward unit normal of an edge direction: the interior lies right of a clockwise boundary.
+Vector2d LayerStack::inward(Vector2d d) const {
+  d.normalize();
+  return sigma_ < 0.0 ? Vector2d(d.y(), -d.x()) : Vector2d(-d.y(), d.x());
+}
 
-  for (std::size_t k = 0; k < layers.size(); ++k) {
-    const LayerSpec& ls = layers[k].spec;
-    const std::string who = item.describe(static_cast<int>(k), ls.name);
-    std::vector<char> covered(n);
-    bool any = false;
-    for (int c = 0; c < n; ++c) any |= (covered[c] = ls.web > 0 ? base[c].web == ls.web : in_range(smid[c], ls.start, ls.end));
-    if (!any) throw InputError(item.source, who, "its s range covers no part of the boundary it is laid on");
+// Mitre vector: its projection on both edge normals is 1, so the layer keeps its thickness on both
+// sides of a corner. Capped where the boundary folds back on itself (hairpin).
+Vector2d LayerStack::mitre(const Vector2d& prev, const Vector2d& at, const Vector2d& next) const {
+  const Vector2d n1 = inward(at - prev), n2 = inward(next - at);
+  const double c = 1.0 + n1.dot(n2);
+  if (c < 2.0 / (kMitreCap * kMitreCap)) {
+    const Vector2d b = (at - prev).normalized() - (next - at).normalized();
+    return b.norm() > 0.0 ? Vector2d(kMitreCap * b.normalized()) : n1;
+  }
+  return (n1 + n2) / c;
+}
 
-    // What the layer adds to the store, so that a failed one-step offset can be undone.
-    const std::size_t pos0 = store.pos.size(), rays0 = store.rays.size();
-    auto rollback = [&] {
-      store.pos.resize(pos0);
-      store.rays_of.resize(pos0);
-      store.rays.resize(rays0);
-      store.loose.erase(std::remove_if(store.loose.begin(), store.loose.end(), [&](int v) { return v >= static_cast<int>(pos0); }),
-                        store.loose.end());
-      for (Ray& r : store.rays)
-        r.nodes.erase(std::remove_if(r.nodes.begin(), r.nodes.end(), [&](const auto& dn) { return dn.second >= static_cast<int>(pos0); }),
-                      r.nodes.end());
-      for (auto it = on_ray.begin(); it != on_ray.end();) it = it->first >= static_cast<int>(pos0) ? on_ray.erase(it) : std::next(it);
-    };
-    auto offset_node = [&](int node, double depth) {
-      const auto [r, d] = on_ray.at(node);
-      const Ray& ray = store.rays[r];
-      const int nn = store.add(ray.origin + (d + depth) * ray.dir);
-      store.attach(nn, r, d + depth);
-      on_ray[nn] = {r, d + depth};
-      return nn;
-    };
-    auto node_pos = [&](int v) { return store.pos[v]; };
-    // The largest loop collapsed onto one crossing point (0 when nothing was trimmed).
-    std::size_t biggest_fan = 0;
-    auto new_node = [&](const Vector2d& X, const std::vector<int>& gone, int reuse) {
-      biggest_fan = std::max(biggest_fan, gone.size());
-      return reuse >= 0 ? reuse : store.add(X);
-    };
-    std::vector<int> NL, NR;
-    std::vector<Cell> layer_cells;
-    std::vector<int> cell_column;
-    auto add_cell = [&](int c, const std::vector<int>& nodes) {
-      std::vector<int> poly;
-      for (int v : nodes)
-        if (poly.empty() || poly.back() != v) poly.push_back(v);
-      layer_cells.push_back({poly, layers[k].region, theta1[c], ls.orientation});
-      cell_column.push_back(c);
-    };
+// Mitre at vertex q of a closed polyline, from its nearest neighbours farther away than `reach`
+// (at least rounding-level edges are skipped).
+Vector2d LayerStack::mitre_at(const std::vector<Vector2d>& pts, int q, double reach) const {
+  const int m = static_cast<int>(pts.size());
+  const Vector2d& p = pts[q];
+  reach = std::max(reach, tol_.length);
+  int a = (q - 1 + m) % m, z = (q + 1) % m;
+  for (int g = 0; g < m && (pts[a] - p).norm() <= reach; ++g) a = (a - 1 + m) % m;
+  for (int g = 0; g < m && (pts[z] - p).norm() <= reach; ++g) z = (z + 1) % m;
+  return mitre(pts[a], p, pts[z]);
+}
 
-    // One step: every covered node moves by the full thickness along its ray, then the
-    // swallowtails of the new level are trimmed; one cell per column, its outer edge on the
-    // previous level, its inner edge on the new one.
-    auto one_step = [&](Pinch pinch) {
-      NL = L, NR = R;
-      biggest_fan = 0;
-      std::map<int, int> moved;
-      for (const auto& [node, end] : corner_ends(L, R, covered, store.pos, ls.thickness, len_tol, inward)) {
-        if (end.existing >= 0) {
-          moved[node] = end.existing;
-        } else {
-          moved[node] = store.add(end.point);
-          store.loose.push_back(moved[node]);
-        }
-      }
-      auto offset = [&](int node) {
-        if (auto it = moved.find(node); it != moved.end()) return it->second;
-        return moved[node] = offset_node(node, ls.thickness);
-      };
-      for (int c = 0; c < n; ++c)
-        if (covered[c]) NL[c] = offset(L[c]), NR[c] = offset(R[c]);
-      const TrimResult t = trim_level(NL, NR, node_pos, new_node, smid, sigma, area_tol, len_tol, pinch, item, who);
-      layer_cells.clear(), cell_column.clear();
-      if (!t.pinched || pinch == Pinch::FillSmaller)
-        for (int c = 0; c < n; ++c) add_cell(c, {L[c], R[c], NR[c], NL[c]});
-      return t;
-    };
+double LayerStack::level_area(const std::vector<int>& L, const std::vector<int>& R) const {
+  const LevelPolyline lp(L, R);
+  if (lp.v.size() < 3) return 0.0;
+  std::vector<Vector2d> q;
+  for (int v : lp.v) q.push_back(store_.pos[v]);
+  return sigma_ * signed_area(q);
+}
 
-    // In steps: where one step is not enough (the layer meets the opposite wall, or a long mitre
-    // at a sharp corner shoots across the loops it should close, as a thick ply through a
-    // trailing-edge wedge does) the offset advances in steps small against the columns, each
-    // trimmed, and where it meets the opposite wall the layer fills the smaller side.
-    auto stepwise = [&](double s_near) {
-      layer_cells.clear(), cell_column.clear();
-      // Front points: a covered node moving along its ray, or the node of an uncovered column,
-      // which stays. Where the front crosses itself, the points of the loop that closes merge into
-      // one at the crossing (`into`), which moves on along the mitre of its neighbours (it stays if
-      // it swallowed a point that stays). A column's cell is bounded by the paths of its two end
-      // points up to where they merge, so a closing wedge is filled by triangles and quadrilaterals
-      // between the walls and the line where the two sides met, one or two per step.
-      struct Front {
-        Vector2d pos, born;                // now, and where a merged point was made [m]
-        Vector2d dir = Vector2d::Zero();   // per unit depth
-        int node = -1;                     // the level node it started from (-1: made at a crossing)
-        bool fixed = false, merged = false;
-        int into = -1;                     // the point it merged into
-      };
-      std::vector<Front> fr;
-      std::map<int, int> moving_of, fixed_of;  // level node -> front point
-      auto front_of = [&](int node, bool moves) {
-        auto& m = moves ? moving_of : fixed_of;
-        if (auto it = m.find(node); it != m.end()) return it->second;
-        Front f;
-        f.pos = f.born = store.pos[node];
-        f.node = node;
-        f.fixed = !moves;
-        if (moves) f.dir = store.rays[on_ray.at(node).first].dir;
-        fr.push_back(f);
-        return m[node] = static_cast<int>(fr.size()) - 1;
-      };
-      std::vector<int> FL(n), FR(n);
-      for (int c = 0; c < n; ++c) FL[c] = front_of(L[c], covered[c]), FR[c] = front_of(R[c], covered[c]);
-      const std::vector<int> FL0 = FL, FR0 = FR;  // the points each column starts from
-      auto front_pos = [&](int f) { return fr[f].pos; };
-      auto merge = [&](const Vector2d& X, const std::vector<int>& gone, int reuse) {
-        int y = reuse;
-        if (y < 0) {
-          Front f;
-          f.pos = f.born = X;
-          f.merged = true;
-          for (int g : gone) f.fixed = f.fixed || fr[g].fixed;
-          fr.push_back(f);
-          y = static_cast<int>(fr.size()) - 1;
-        }
-        for (int g : gone) fr[g].into = y;
-        return y;
-      };
-      double column = 0.0;  // mean width of the covered columns [m]
-      int ncov = 0;
-      for (int c = 0; c < n; ++c)
-        if (covered[c]) column += (store.pos[R[c]] - store.pos[L[c]]).norm(), ++ncov;
-      column /= std::max(ncov, 1);
-      double done = 0.0;
-      for (int step = 0; done < ls.thickness; ++step) {
-        if (step > 2000) throw InputError(item.source, who, "inner boundary could not be trimmed (offset folds repeatedly)");
-        // Step: half a column width over the speed of the fastest point, so that no point (a long
-        // mitre at a sharp corner least of all) moves past its neighbours, and the points made where
-        // the two sides of a wedge meet lie about half a column apart; at least a 400th of the layer.
-        // The speed of the front itself counts too: where the two sides of a wedge are about to
-        // meet, the meeting point runs along the wedge at the mitre of its sides, whichever points
-        // are there.
-        const LevelPolyline lp(FL, FR);
-        std::vector<Vector2d> now;
-        for (int id : lp.v) now.push_back(fr[id].pos);
-        double speed = 1.0;
-        for (int q = 0; q < static_cast<int>(lp.v.size()) && now.size() >= 3; ++q)
-          if (!fr[lp.v[q]].fixed) speed = std::max({speed, fr[lp.v[q]].dir.norm(), mitre_at(now, q, 0.25 * column).norm()});
-        const double dstep = std::max(std::min(ls.thickness - done, 0.5 * column / speed), ls.thickness / 400.0);
-        done = ls.thickness - done - dstep < 1e-9 * ls.thickness ? ls.thickness : done + dstep;
-        for (int id : std::set<int>(lp.v.begin(), lp.v.end())) {
-          Front& f = fr[id];
-          if (f.fixed) continue;
-          if (f.merged) {
-            f.pos += dstep * f.dir;
-          } else {
-            const auto [r, d] = on_ray.at(f.node);
-            f.pos = store.rays[r].origin + (d + done) * store.rays[r].dir;
-          }
-        }
-        trim_level(FL, FR, front_pos, merge, smid, sigma, area_tol, len_tol, Pinch::FillSmaller, item, who);
-        // Points made at crossings move on along the mitre of the front around them (from
-        // neighbours a quarter column away at least: one next to a crossing says nothing).
-        const LevelPolyline after(FL, FR);
-        std::vector<Vector2d> pts;
-        for (int v : after.v) pts.push_back(fr[v].pos);
-        for (int q = 0; q < static_cast<int>(after.v.size()) && pts.size() >= 3; ++q)
-          if (fr[after.v[q]].merged && !fr[after.v[q]].fixed) fr[after.v[q]].dir = mitre_at(pts, q, 0.25 * column);
-      }
-      // Nodes: where a merged point was made, and where every point of the final front is (one that
-      // never merged on its ray at the full depth, as the one-step offset puts it).
-      std::map<int, int> born_node, end_node;
-      auto born_at = [&](int f) {
-        if (auto it = born_node.find(f); it != born_node.end()) return it->second;
-        return born_node[f] = store.add(fr[f].born);
-      };
-      auto end_at = [&](int f) {
-        if (auto it = end_node.find(f); it != end_node.end()) return it->second;
-        const Front& p = fr[f];
-        int nd;
-        if (p.merged) nd = (p.pos - p.born).norm() <= len_tol ? born_at(f) : store.add(p.pos);
-        else if (p.fixed) nd = p.node;
-        else nd = offset_node(p.node, ls.thickness);
-        return end_node[f] = nd;
-      };
-      // The path of a point through the layer: where it (and what it merged into) was made, to the
-      // final front.
-      auto path = [&](int f) {
-        std::vector<int> out;
-        for (int guard = 0; guard <= static_cast<int>(fr.size()); ++guard) {
-          if (fr[f].merged) out.push_back(born_at(f));
-          if (fr[f].into < 0) {
-            const int e = end_at(f);
-            if (out.empty() || out.back() != e) out.push_back(e);
-            return out;
-          }
-          f = fr[f].into;
-        }
-        throw InputError(item.source, who, "inner boundary could not be trimmed (merged points form a cycle)");
-      };
-      for (int c = 0; c < n; ++c) {
-        const std::vector<int> a = path(FL0[c]), b = path(FR0[c]);
-        NL[c] = a.back(), NR[c] = b.back();
-        // The cell: L, R, R's path up to the first point it shares with L's path, L's path back.
-        std::vector<int> poly{L[c], R[c]};
-        std::size_t ia = a.size();
-        for (std::size_t ib = 0; ib < b.size() && ia == a.size(); ++ib) {
-          poly.push_back(b[ib]);
-          ia = static_cast<std::size_t>(std::find(a.begin(), a.end(), b[ib]) - a.begin());
-        }
-        for (std::size_t q = ia; q-- > 0;) poly.push_back(a[q]);
-        add_cell(c, poly);
-      }
-      // A node made on a point of a ray of this level (a crossing on a ply-drop step or on a column
-      // side) lies on the edges along that ray: it is put on the ray, so that those edges take it
-      // (mesh_assembly.cpp inserts the nodes of a common ray between an edge's ends).
-      {
-        std::set<int> rays;
-        for (int c = 0; c < n; ++c) rays.insert(on_ray.at(L[c]).first), rays.insert(on_ray.at(R[c]).first);
-        std::set<int> made;
-        for (const auto& [f, nd] : born_node) made.insert(nd);
-        for (const auto& [f, nd] : end_node)
-          if (fr[f].merged) made.insert(nd);
-        for (int nd : made)
-          for (int r : rays) {
-            const Ray& ray = store.rays[r];
-            const double dd = (store.pos[nd] - ray.origin).dot(ray.dir) / ray.dir.squaredNorm();
-            if (dd <= len_tol || (ray.origin + dd * ray.dir - store.pos[nd]).norm() > len_tol) continue;
-            double deepest = 0.0;
-            for (const auto& [d, w] : ray.nodes) deepest = std::max(deepest, d);
-            if (dd < deepest + ls.thickness + len_tol) store.attach(nd, r, dd);
-          }
-      }
-      std::vector<Vector2d> fin;
-      for (int v : LevelPolyline(NL, NR).v) fin.push_back(store.pos[v]);
-      if (fin.size() >= 3 && !self_intersections(fin, 1).empty())
-        throw InputError(item.source, who,
-                         "could not be trimmed where it meets the opposite wall near s = " + std::to_string(s_near));
-    };
+int LayerStack::offset_node(int node, double depth) {
+  const auto [r, d] = on_ray_.at(node);
+  const Ray& ray = store_.rays[r];
+  const int nn = store_.add(ray.origin + (d + depth) * ray.dir);
+  store_.attach(nn, r, d + depth);
+  on_ray_[nn] = {r, d + depth};
+  return nn;
+}
 
-    // The cells of this layer: those of no area dropped, an inverted one an error; their total area.
-    auto check_cells = [&] {
-      double area = 0.0;
-      std::vector<Cell> kept;
-      std::vector<int> kept_column;
-      for (std::size_t c = 0; c < layer_cells.size(); ++c) {
-        std::vector<int>& poly = layer_cells[c].nodes;
-        while (poly.size() > 1 && poly.back() == poly.front()) poly.pop_back();
-        if (poly.size() < 3) continue;
-        std::vector<Vector2d> q;
-        for (int v : poly) q.push_back(store.pos[v]);
-        const double a = sigma * signed_area(q);
-        if (std::abs(a) <= area_tol) continue;
-        if (a < 0.0)
-          throw InputError(item.source, who,
-                           "the offset folds over near s = " + std::to_string(smid[cell_column[c]]) +
-                               " (layer thicker than the local radius of curvature or the cavity)");
-        kept.push_back(layer_cells[c]);
-        kept_column.push_back(cell_column[c]);
-        area += a;
-      }
-      layer_cells = std::move(kept);
-      cell_column = std::move(kept_column);
-      return area;
-    };
-    // Stepwise cells must tile the ring between the two levels (anything else would count
-    // material twice) and leave a cavity (FORMATS.md section 1: only a layer that leaves none is an
-    // error).
-    const double inside = level_area(L, R);
-    auto check_stepwise = [&](double s_near) {
-      const double cell_area = check_cells(), left = level_area(NL, NR);
-      for (const Cell& cell : layer_cells) {
-        std::vector<Vector2d> q;
-        for (int v : cell.nodes) q.push_back(store.pos[v]);
-        if (q.size() > 3 && !is_simple(q))
-          throw InputError(item.source, who,
-                           "could not be trimmed where it meets the opposite wall near s = " + std::to_string(s_near) +
-                               " (a cell crosses itself); make it thinner there or end it before the wedge");
-      }
-      if (!(left > area_tol))
-        throw InputError(item.source, who,
-                         "fills the whole cavity (it meets the opposite wall near s = " + std::to_string(s_near) +
-                             " and leaves no room inside it)");
-      if (std::abs(inside - left - cell_area) > 1e-6 * inside)
-        throw InputError(item.source, who,
-                         "could not be trimmed where it meets the opposite wall near s = " + std::to_string(s_near) +
-                             " (its cells overlap); make it thinner there or end it before the wedge");
-    };
+void LayerStack::add_cell(int c, const std::vector<int>& nodes) {
+  std::vector<int> poly;
+  for (int v : nodes)
+    if (poly.empty() || poly.back() != v) poly.push_back(v);
+  cells_.push_back({poly, layer_->region, theta1_[c], layer_->spec.orientation});
+  cell_column_.push_back(c);
+}
 
-    const TrimResult trim = one_step(Pinch::Report);
-    if (trim.pinched) {
-      // Phase "meeting walls": the layer meets the opposite wall (or a ply already there). In steps
-      // the meeting line is followed and the cells lie between the walls and that line; where the
-      // steps fail (a corner end the steps do not follow, a ply lining the wall), the one-step offset
-      // is trimmed with the layer filling the smaller side of each crossing, kept if its cells tile
-      // the ring between the two levels as the steps' cells must.
-      rollback();
-      try {
-        stepwise(trim.s_near);
-        check_stepwise(trim.s_near);
-      } catch (const InputError&) {
-        rollback();
-        one_step(Pinch::FillSmaller);
-        check_stepwise(trim.s_near);
-      }
-    } else if (biggest_fan >= kBigFan) {
-      // A closing wedge collapsed onto one point gives a fan of slivers; in steps the wedge is
-      // filled by cells between its walls and the line where they met. Kept only if it works.
-      rollback();
-      try {
-        stepwise(trim.s_near);
-        check_stepwise(trim.s_near);
-      } catch (const InputError&) {
-        rollback();
-        one_step(Pinch::Report);
-        check_cells();
-      }
+// Undoes what the layer added to the store, so that a failed attempt can be made again another way.
+void LayerStack::rollback() {
+  const int p0 = static_cast<int>(pos0_);
+  store_.pos.resize(pos0_);
+  store_.rays_of.resize(pos0_);
+  store_.rays.resize(rays0_);
+  store_.loose.erase(std::remove_if(store_.loose.begin(), store_.loose.end(), [&](int v) { return v >= p0; }), store_.loose.end());
+  for (Ray& r : store_.rays)
+    r.nodes.erase(std::remove_if(r.nodes.begin(), r.nodes.end(), [&](const auto& dn) { return dn.second >= p0; }), r.nodes.end());
+  for (auto it = on_ray_.begin(); it != on_ray_.end();) it = it->first >= p0 ? on_ray_.erase(it) : std::next(it);
+}
+
+// Phase "coverage": the columns whose mid-s lies in the layer's range (or, for a web laminate, the
+// columns on its web).
+bool LayerStack::coverage(const LayerSpec& ls) {
+  covered_.assign(n_, 0);
+  bool any = false;
+  for (int c = 0; c < n_; ++c)
+    any |= (covered_[c] = ls.web > 0 ? base_[c].web == ls.web : in_range(smid_[c], ls.start, ls.end));
+  return any;
+}
+
+// Phase "one step": every covered node moves by the full thickness along its ray (corner ends to the
+// wall they meet), then the swallowtails of the new level are trimmed; one cell per column, its outer
+// edge on the previous level, its inner edge on the new one.
+TrimResult LayerStack::one_step(Pinch pinch) {
+  const LayerSpec& ls = layer_->spec;
+  NL_ = L_, NR_ = R_;
+  biggest_fan_ = 0;
+  std::map<int, int> moved;
+  for (const auto& [node, end] : corner_ends(L_, R_, covered_, store_.pos, ls.thickness, tol_, [this](Vector2d d) { return inward(d); })) {
+    if (end.existing >= 0) {
+      moved[node] = end.existing;
     } else {
+      moved[node] = store_.add(end.point);
+      store_.loose.push_back(moved[node]);
+    }
+  }
+  auto offset = [&](int node) {
+    if (auto it = moved.find(node); it != moved.end()) return it->second;
+    return moved[node] = offset_node(node, ls.thickness);
+  };
+  for (int c = 0; c < n_; ++c)
+    if (covered_[c]) NL_[c] = offset(L_[c]), NR_[c] = offset(R_[c]);
+  auto node_pos = [&](int v) { return store_.pos[v]; };
+  auto new_node = [&](const Vector2d& X, const std::vector<int>& gone, int reuse) {
+    biggest_fan_ = std::max(biggest_fan_, gone.size());
+    return reuse >= 0 ? reuse : store_.add(X);
+  };
+  const TrimResult t = trim_level(NL_, NR_, node_pos, new_node, smid_, sigma_, tol_, pinch, item_, who_);
+  cells_.clear(), cell_column_.clear();
+  if (!t.pinched || pinch == Pinch::FillSmaller)
+    for (int c = 0; c < n_; ++c) add_cell(c, {L_[c], R_[c], NR_[c], NL_[c]});
+  return t;
+}
+
+// Phase "meeting walls" in steps: where one step is not enough (the layer meets the opposite wall,
+// or a long mitre at a sharp corner shoots across the loops it should close, as a thick ply through
+// a trailing-edge wedge does) the offset advances in steps small against the columns, each trimmed,
+// and where it meets the opposite wall the layer fills the smaller side.
+void LayerStack::meeting_walls_in_steps(double s_near) {
+  const LayerSpec& ls = layer_->spec;
+  const int n = n_;
+  cells_.clear(), cell_column_.clear();
+  // Front points: a covered node moving along its ray, or the node of an uncovered column, which
+  // stays. Where the front crosses itself, the points of the loop that closes merge into one at the
+  // crossing (`into`), which moves on along the mitre of its neighbours (it stays if it swallowed a
+  // point that stays). A column's cell is bounded by the paths of its two end points up to where they
+  // merge, so a closing wedge is filled by triangles and quadrilaterals between the walls and the
+  // line where the two sides met, one or two per step.
+  struct Front {
+    Vector2d pos, born;               // now, and where a merged point was made [m]
+    Vector2d dir = Vector2d::Zero();  // per unit depth
+    int node = -1;                    // the level node it started from (-1: made at a crossing)
+    bool fixed = false, merged = false;
+    int into = -1;                    // the point it merged into
+  };
+  std::vector<Front> fr;
+  std::map<int, int> moving_of, fixed_of;  // level node -> front point
+  auto front_of = [&](int node, bool moves) {
+    auto& m = moves ? moving_of : fixed_of;
+    if (auto it = m.find(node); it != m.end()) return it->second;
+    Front f;
+    f.pos = f.born = store_.pos[node];
+    f.node = node;
+    f.fixed = !moves;
+    if (moves) f.dir = store_.rays[on_ray_.at(node).first].dir;
+    fr.push_back(f);
+    return m[node] = static_cast<int>(fr.size()) - 1;
+  };
+  std::vector<int> FL(n), FR(n);
+  for (int c = 0; c < n; ++c) FL[c] = front_of(L_[c], covered_[c]), FR[c] = front_of(R_[c], covered_[c]);
+  const std::vector<int> FL0 = FL, FR0 = FR;  // the points each column starts from
+  auto front_pos = [&](int f) { return fr[f].pos; };
+  auto merge = [&](const Vector2d& X, const std::vector<int>& gone, int reuse) {
+    int y = reuse;
+    if (y < 0) {
+      Front f;
+      f.pos = f.born = X;
+      f.merged = true;
+      for (int g : gone) f.fixed = f.fixed || fr[g].fixed;
+      fr.push_back(f);
+      y = static_cast<int>(fr.size()) - 1;
+    }
+    for (int g : gone) fr[g].into = y;
+    return y;
+  };
+  double column = 0.0;  // mean width of the covered columns [m]
+  int ncov = 0;
+  for (int c = 0; c < n; ++c)
+    if (covered_[c]) column += (store_.pos[R_[c]] - store_.pos[L_[c]]).norm(), ++ncov;
+  column /= std::max(ncov, 1);
+  double done = 0.0;
+  for (int step = 0; done < ls.thickness; ++step) {
+    if (step > kMaxSteps) throw InputError(item_.source, who_, "inner boundary could not be trimmed (offset folds repeatedly)");
+    // Step: half a column width over the speed of the fastest point, so that no point (a long mitre
+    // at a sharp corner least of all) moves past its neighbours, and the points made where the two
+    // sides of a wedge meet lie about half a column apart; at least a 400th of the layer. The speed
+    // of the front itself counts too: where the two sides of a wedge are about to meet, the meeting
+    // point runs along the wedge at the mitre of its sides, whichever points are there.
+    const LevelPolyline lp(FL, FR);
+    std::vector<Vector2d> now;
+    for (int id : lp.v) now.push_back(fr[id].pos);
+    double speed = 1.0;
+    for (int q = 0; q < static_cast<int>(lp.v.size()) && now.size() >= 3; ++q)
+      if (!fr[lp.v[q]].fixed) speed = std::max({speed, fr[lp.v[q]].dir.norm(), mitre_at(now, q, 0.25 * column).norm()});
+    const double dstep = std::max(std::min(ls.thickness - done, 0.5 * column / speed), ls.thickness / kMinStepsFraction);
+    done = ls.thickness - done - dstep < 1e-9 * ls.thickness ? ls.thickness : done + dstep;
+    for (int id : std::set<int>(lp.v.begin(), lp.v.end())) {
+      Front& f = fr[id];
+      if (f.fixed) continue;
+      if (f.merged) {
+        f.pos += dstep * f.dir;
+      } else {
+        const auto [r, d] = on_ray_.at(f.node);
+        f.pos = store_.rays[r].origin + (d + done) * store_.rays[r].dir;
+      }
+    }
+    trim_level(FL, FR, front_pos, merge, smid_, sigma_, tol_, Pinch::FillSmaller, item_, who_);
+    // Points made at crossings move on along the mitre of the front around them (from neighbours a
+    // quarter column away at least: one next to a crossing says nothing).
+    const LevelPolyline after(FL, FR);
+    std::vector<Vector2d> pts;
+    for (int v : after.v) pts.push_back(fr[v].pos);
+    for (int q = 0; q < static_cast<int>(after.v.size()) && pts.size() >= 3; ++q)
+      if (fr[after.v[q]].merged && !fr[after.v[q]].fixed) fr[after.v[q]].dir = mitre_at(pts, q, 0.25 * column);
+  }
+  // Nodes: where a merged point was made, and where every point of the final front is (one that
+  // never merged on its ray at the full depth, as the one-step offset puts it).
+  std::map<int, int> born_node, end_node;
+  auto born_at = [&](int f) {
+    if (auto it = born_node.find(f); it != born_node.end()) return it->second;
+    return born_node[f] = store_.add(fr[f].born);
+  };
+  auto end_at = [&](int f) {
+    if (auto it = end_node.find(f); it != end_node.end()) return it->second;
+    const Front& p = fr[f];
+    int nd;
+    if (p.merged) nd = (p.pos - p.born).norm() <= tol_.length ? born_at(f) : store_.add(p.pos);
+    else if (p.fixed) nd = p.node;
+    else nd = offset_node(p.node, ls.thickness);
+    return end_node[f] = nd;
+  };
+  // The path of a point through the layer: where it (and what it merged into) was made, to the
+  // final front.
+  auto path = [&](int f) {
+    std::vector<int> out;
+    for (int guard = 0; guard <= static_cast<int>(fr.size()); ++guard) {
+      if (fr[f].merged) out.push_back(born_at(f));
+      if (fr[f].into < 0) {
+        const int e = end_at(f);
+        if (out.empty() || out.back() != e) out.push_back(e);
+        return out;
+      }
+      f = fr[f].into;
+    }
+    throw InputError(item_.source, who_, "inner boundary could not be trimmed (merged points form a cycle)");
+  };
+  NL_ = L_, NR_ = R_;
+  for (int c = 0; c < n; ++c) {
+    const std::vector<int> a = path(FL0[c]), b = path(FR0[c]);
+    NL_[c] = a.back(), NR_[c] = b.back();
+    // The cell: L, R, R's path up to the first point it shares with L's path, L's path back.
+    std::vector<int> poly{L_[c], R_[c]};
+    std::size_t ia = a.size();
+    for (std::size_t ib = 0; ib < b.size() && ia == a.size(); ++ib) {
+      poly.push_back(b[ib]);
+      ia = static_cast<std::size_t>(std::find(a.begin(), a.end(), b[ib]) - a.begin());
+    }
+    for (std::size_t q = ia; q-- > 0;) poly.push_back(a[q]);
+    add_cell(c, poly);
+  }
+  // A node made on a point of a ray of this level (a crossing on a ply-drop step or on a column side)
+  // lies on the edges along that ray: it is put on the ray, so that those edges take it
+  // (mesh_assembly.cpp inserts the nodes of a common ray between an edge's ends).
+  {
+    std::set<int> rays;
+    for (int c = 0; c < n; ++c) rays.insert(on_ray_.at(L_[c]).first), rays.insert(on_ray_.at(R_[c]).first);
+    std::set<int> made;
+    for (const auto& [f, nd] : born_node) made.insert(nd);
+    for (const auto& [f, nd] : end_node)
+      if (fr[f].merged) made.insert(nd);
+    for (int nd : made)
+      for (int r : rays) {
+        const Ray& ray = store_.rays[r];
+        const double dd = (store_.pos[nd] - ray.origin).dot(ray.dir) / ray.dir.squaredNorm();
+        if (dd <= tol_.length || (ray.origin + dd * ray.dir - store_.pos[nd]).norm() > tol_.length) continue;
+        double deepest = 0.0;
+        for (const auto& [d, w] : ray.nodes) deepest = std::max(deepest, d);
+        if (dd < deepest + ls.thickness + tol_.length) store_.attach(nd, r, dd);
+      }
+  }
+  std::vector<Vector2d> fin;
+  for (int v : LevelPolyline(NL_, NR_).v) fin.push_back(store_.pos[v]);
+  if (fin.size() >= 3 && !self_intersections(fin, 1).empty())
+    throw InputError(item_.source, who_, "could not be trimmed where it meets the opposite wall near s = " + std::to_string(s_near));
+}
+
+// Phase "checks": the cells of this layer; those of no area dropped, an inverted one an error. Returns
+// their total area.
+double LayerStack::check_cells() {
+  double area = 0.0;
+  std::vector<Cell> kept;
+  std::vector<int> kept_column;
+  for (std::size_t c = 0; c < cells_.size(); ++c) {
+    std::vector<int>& poly = cells_[c].nodes;
+    while (poly.size() > 1 && poly.back() == poly.front()) poly.pop_back();
+    if (poly.size() < 3) continue;
+    std::vector<Vector2d> q;
+    for (int v : poly) q.push_back(store_.pos[v]);
+    const double a = sigma_ * signed_area(q);
+    if (std::abs(a) <= tol_.area) continue;
+    if (a < 0.0)
+      throw InputError(item_.source, who_,
+                       "the offset folds over near s = " + std::to_string(smid_[cell_column_[c]]) +
+                           " (layer thicker than the local radius of curvature or the cavity)");
+    kept.push_back(cells_[c]);
+    kept_column.push_back(cell_column_[c]);
+    area += a;
+  }
+  cells_ = std::move(kept);
+  cell_column_ = std::move(kept_column);
+  return area;
+}
+
+// Phase "checks" after the layer met the opposite wall: its cells must be simple and tile the ring
+// between the two levels (anything else would count material twice) and leave a cavity (FORMATS.md
+// section 1: only a layer that leaves none is an error). `inside`: area enclosed by the old level.
+void LayerStack::check_tiling(double inside, double s_near) {
+  const double cell_area = check_cells(), left = level_area(NL_, NR_);
+  for (const Cell& cell : cells_) {
+    std::vector<Vector2d> q;
+    for (int v : cell.nodes) q.push_back(store_.pos[v]);
+    if (q.size() > 3 && !is_simple(q))
+      throw InputError(item_.source, who_,
+                       "could not be trimmed where it meets the opposite wall near s = " + std::to_string(s_near) +
+                           " (a cell crosses itself); make it thinner there or end it before the wedge");
+  }
+  if (!(left > tol_.area))
+    throw InputError(item_.source, who_,
+                     "fills the whole cavity (it meets the opposite wall near s = " + std::to_string(s_near) +
+                         " and leaves no room inside it)");
+  if (std::abs(inside - left - cell_area) > kTilingRelative * inside)
+    throw InputError(item_.source, who_,
+                     "could not be trimmed where it meets the opposite wall near s = " + std::to_string(s_near) +
+                         " (its cells overlap); make it thinner there or end it before the wedge");
+}
+
+// Phase "new rays": nodes created by trimming get their own mitred ray for the next layers.
+void LayerStack::new_rays() {
+  const LevelPolyline lp(NL_, NR_);
+  const int m = static_cast<int>(lp.v.size());
+  std::vector<Vector2d> pts;
+  for (int v : lp.v) pts.push_back(store_.pos[v]);
+  for (int q = 0; q < m && m >= 3; ++q) {
+    const int node = lp.v[q];
+    if (on_ray_.count(node)) continue;
+    const int r = store_.add_ray(store_.pos[node], mitre_at(pts, q, 0.0));
+    store_.attach(node, r, 0.0);
+    on_ray_[node] = {r, 0.0};
+  }
+}
+
+void LayerStack::lay(const LayerInput& layer, int k, std::vector<Cell>& cells) {
+  layer_ = &layer;
+  const LayerSpec& ls = layer.spec;
+  who_ = item_.describe(k, ls.name);
+  if (!coverage(ls)) throw InputError(item_.source, who_, "its s range covers no part of the boundary it is laid on");
+  pos0_ = store_.pos.size(), rays0_ = store_.rays.size();
+  const double inside = level_area(L_, R_);
+
+  const TrimResult trim = one_step(Pinch::Report);
+  if (trim.pinched) {
+    // Phase "meeting walls": the layer meets the opposite wall (or a ply already there). In steps the
+    // meeting line is followed and the cells lie between the walls and that line; where the steps
+    // fail (a corner end the steps do not follow, a ply lining the wall), the one-step offset is
+    // trimmed with the layer filling the smaller side of each crossing, kept if its cells tile the
+    // ring between the two levels as the steps' cells must.
+    rollback();
+    try {
+      meeting_walls_in_steps(trim.s_near);
+      check_tiling(inside, trim.s_near);
+    } catch (const InputError&) {
+      rollback();
+      one_step(Pinch::FillSmaller);
+      check_tiling(inside, trim.s_near);
+    }
+  } else if (biggest_fan_ >= kBigFan) {
+    // A closing wedge collapsed onto one point gives a fan of slivers; in steps the wedge is filled
+    // by cells between its walls and the line where they met. Kept only if it works.
+    rollback();
+    try {
+      meeting_walls_in_steps(trim.s_near);
+      check_tiling(inside, trim.s_near);
+    } catch (const InputError&) {
+      rollback();
+      one_step(Pinch::Report);
       check_cells();
     }
-    // Nodes created by trimming get their own mitred ray for the next layers.
-    {
-      const LevelPolyline lp(NL, NR);
-      const int m = static_cast<int>(lp.v.size());
-      std::vector<Vector2d> pts;
-      for (int v : lp.v) pts.push_back(store.pos[v]);
-      for (int q = 0; q < m && m >= 3; ++q) {
-        const int node = lp.v[q];
-        if (on_ray.count(node)) continue;
-        const int r = store.add_ray(store.pos[node], mitre_at(pts, q, 0.0));
-        store.attach(node, r, 0.0);
-        on_ray[node] = {r, 0.0};
-      }
-    }
-    cells.insert(cells.end(), layer_cells.begin(), layer_cells.end());
-    L = std::move(NL);
-    R = std::move(NR);
+  } else {
+    check_cells();
   }
-  const LevelPolyline lp(L, R);
+  new_rays();
+  cells.insert(cells.end(), cells_.begin(), cells_.end());
+  L_ = std::move(NL_);
+  R_ = std::move(NR_);
+}
+
+std::vector<int> LayerStack::inner_boundary() const {
+  const LevelPolyline lp(L_, R_);
   if (lp.v.size() < 3) return {};
   std::vector<Vector2d> q;
-  for (int v : lp.v) q.push_back(store.pos[v]);
-  if (sigma * signed_area(q) <= area_tol) return {};
+  for (int v : lp.v) q.push_back(store_.pos[v]);
+  if (sigma_ * signed_area(q) <= tol_.area) return {};
   return lp.v;
+}
+
+}  // namespace
+
+bool in_range(double s, double start, double end) {
+  if (start <= end) return s >= start && s <= end;
+  return s >= start || s <= end;
+}
+
+std::vector<int> lay_layers(NodeStore& store, const std::vector<Station>& base, const std::vector<LayerInput>& layers,
+                            const LayerItem& item, std::vector<Cell>& cells) {
+  double extent = 0.0;
+  for (const auto& st : base) {
+    const Vector2d p = store.pos[st.node], p0 = store.pos[base[0].node];
+    extent = std::max({extent, std::abs(p.x() - p0.x()), std::abs(p.y() - p0.y())});
+  }
+  LayerStack stack(store, base, item, GeomTolerance::of_size(extent));
+  for (std::size_t k = 0; k < layers.size(); ++k) stack.lay(layers[k], static_cast<int>(k), cells);
+  return stack.inner_boundary();
 }
 
 }  // namespace cbm::section::detail
