@@ -14,6 +14,7 @@
 #include "layering.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -21,6 +22,7 @@
 
 #include "cbm/error.hpp"
 #include "cbm/cbm/geometry.hpp"
+#include "core_mesh.hpp"
 #include "geom_tolerance.hpp"
 #include "polyline.hpp"
 
@@ -162,14 +164,21 @@ TrimResult trim_level(std::vector<int>& L, std::vector<int>& R, PosFn pos, MakeF
 // before the ply's face reaches it (turns again by more than the corner angle: another ply already
 // lines the rest of it), the ply ends at the wall's end and meets that ply, which the trimming of the
 // level resolves. Walls farther than kCornerEndReach thicknesses are not searched.
+//
+// Nodes of the run next to the corner whose rays cross that wall before the full depth (the corner is
+// obtuse inside and the columns next to it are shorter than the ply is thick: how many depends on the
+// resolution) end at the same point: their columns become triangles of the fan from it, which fills
+// the region between the surface, the ply's inner face and the wall exactly.
 struct CornerEnd {
   Vector2d point;     // where the end node goes [m]
   int existing = -1;  // an existing level node there (the end of the wall), else a new node
+  int same_as = -1;   // a run node whose ray crosses the wall: ends where the end node `same_as` does
 };
 
-template <class InwardFn>
+template <class InwardFn, class RayEndFn>
 std::map<int, CornerEnd> corner_ends(const std::vector<int>& L, const std::vector<int>& R, const std::vector<char>& covered,
-                                     const std::vector<Vector2d>& pos, double t, const GeomTolerance& tol, InwardFn inward) {
+                                     const std::vector<Vector2d>& pos, double t, const GeomTolerance& tol, InwardFn inward,
+                                     RayEndFn ray_end) {
   std::map<int, CornerEnd> out;
   const int n = static_cast<int>(L.size());
   const LevelPolyline lp(L, R);
@@ -199,23 +208,49 @@ std::map<int, CornerEnd> corner_ends(const std::vector<int>& L, const std::vecto
       // The inner face of the ply's last column: the line through E + t n, along d.
       const Vector2d F = E + t * inward(d);
       double walked = 0.0;
+      std::vector<Vector2d> wall{E};  // the wall from E to where the end goes
       for (int k = first - 1; k < m - 1 && walked <= kCornerEndReach * t; ++k) {
         const Vector2d A = vertex(k), B = vertex(k + 1);
         const Vector2d ab = B - A;
         if (ab.norm() <= len_tol) continue;
         if (std::abs(ab.normalized().dot(side * w)) < cos_turn) {  // the wall ends at A
           out[e] = {A, lp.v[index(k)]};
+          wall.push_back(A);
           break;
         }
         walked += ab.norm();
         // Intersection of segment A-B with the line F + u d.
         const double den = ab.x() * d.y() - ab.y() * d.x();
-        if (std::abs(den) <= 1e-12 * ab.norm()) continue;
+        if (std::abs(den) <= 1e-12 * ab.norm()) {
+          wall.push_back(B);
+          continue;
+        }
         const Vector2d af = F - A;
         const double a = (af.x() * d.y() - af.y() * d.x()) / den;  // along A-B
-        if (a < 0.0 || a > 1.0) continue;
+        if (a < 0.0 || a > 1.0) {
+          wall.push_back(B);
+          continue;
+        }
         out[e] = {A + a * ab, -1};
+        wall.push_back(A + a * ab);
         break;
+      }
+      if (!out.count(e)) continue;
+      // The run's nodes back from the end whose rays cross the wall.
+      for (int j = 0; j < n; ++j) {
+        const int cc = ((c - side * j) % n + n) % n;
+        if (!covered[cc]) break;
+        const int node = side < 0 ? R[cc] : L[cc];
+        if (node == e || out.count(node)) break;
+        const Vector2d P = pos[node], Q = ray_end(node);
+        bool crosses = false;
+        for (std::size_t q = 0; q + 1 < wall.size() && !crosses; ++q) {
+          double u = 0.0;
+          crosses = (wall[q + 1] - wall[q]).norm() > len_tol && segments_intersect(P, Q, wall[q], wall[q + 1], u) &&
+                    u * (Q - P).norm() > len_tol;
+        }
+        if (!crosses) break;
+        out[node] = {out[e].point, out[e].existing, e};
       }
     }
   }
@@ -243,6 +278,8 @@ private:
   void meeting_walls_in_steps(double s_near);
   double check_cells();
   void check_tiling(double inside, double s_near);
+  bool fill_ring();
+  void check_cells_or_ring(double inside, double s_near);
   void new_rays();
 
   // Helpers of the phases.
@@ -381,7 +418,13 @@ TrimResult LayerStack::one_step(Pinch pinch) {
   NL_ = L_, NR_ = R_;
   biggest_fan_ = 0;
   std::map<int, int> moved;
-  for (const auto& [node, end] : corner_ends(L_, R_, covered_, store_.pos, ls.thickness, tol_, [this](Vector2d d) { return inward(d); })) {
+  auto ray_end = [&](int node) {
+    const auto [r, d] = on_ray_.at(node);
+    return Vector2d(store_.rays[r].origin + (d + ls.thickness) * store_.rays[r].dir);
+  };
+  const auto ends = corner_ends(L_, R_, covered_, store_.pos, ls.thickness, tol_, [this](Vector2d d) { return inward(d); }, ray_end);
+  for (const auto& [node, end] : ends) {
+    if (end.same_as >= 0) continue;
     if (end.existing >= 0) {
       moved[node] = end.existing;
     } else {
@@ -389,6 +432,8 @@ TrimResult LayerStack::one_step(Pinch pinch) {
       store_.loose.push_back(moved[node]);
     }
   }
+  for (const auto& [node, end] : ends)
+    if (end.same_as >= 0) moved[node] = moved.at(end.same_as);
   auto offset = [&](int node) {
     if (auto it = moved.find(node); it != moved.end()) return it->second;
     return moved[node] = offset_node(node, ls.thickness);
@@ -619,6 +664,102 @@ void LayerStack::check_tiling(double inside, double s_near) {
                          " (its cells overlap); make it thinner there or end it before the wedge");
 }
 
+// Phase "ring fill": where the column cells of a valid new level fail (a fan of a collapsed loop that
+// cannot see all of its columns, cells that overlap where the layer meets the opposite wall), the
+// layer is the ring between the old and the new level, whatever the columns: it is triangulated
+// (constrained Delaunay of both levels, no new points), each triangle with the ply direction of the
+// nearest old column. False (nothing changed) when the new level is not simple or crosses the old
+// one. The nodes are those of the two levels, so the neighbouring layers stay conforming.
+bool LayerStack::fill_ring() {
+  LevelPolyline lo(L_, R_);
+  const LevelPolyline ln(NL_, NR_);
+  if (lo.v.size() < 3 || ln.v.size() < 3) return false;
+  // Points of the new level on an edge of the old one (where the layer meets the opposite wall, the
+  // crossing lies on the wall up to rounding) become vertices of that edge, and loose nodes, which
+  // mesh assembly inserts into the earlier cells' edges they lie on.
+  {
+    const std::set<int> old_nodes(lo.v.begin(), lo.v.end());
+    std::vector<int> with;
+    const std::size_t m = lo.v.size();
+    for (std::size_t q = 0; q < m; ++q) {
+      const int a = lo.v[q], b = lo.v[(q + 1) % m];
+      const Vector2d A = store_.pos[a], ab = store_.pos[b] - A;
+      std::vector<std::pair<double, int>> on;
+      for (int v : ln.v) {
+        if (old_nodes.count(v)) continue;
+        const double u = (store_.pos[v] - A).dot(ab) / std::max(ab.squaredNorm(), tol_.length * tol_.length);
+        if (u <= 0.0 || u >= 1.0 || (A + u * ab - store_.pos[v]).norm() > tol_.length) continue;
+        on.emplace_back(u, v);
+      }
+      std::sort(on.begin(), on.end());
+      with.push_back(a);
+      for (const auto& [u, v] : on) {
+        with.push_back(v);
+        store_.loose.push_back(v);
+      }
+    }
+    lo.v = with;
+  }
+  std::vector<Vector2d> inner;
+  for (int v : ln.v) inner.push_back(store_.pos[v]);
+  if (!self_intersections(inner, 1).empty() || !(sigma_ * signed_area(inner) > tol_.area)) return false;
+  std::vector<int> ids;
+  std::map<int, int> index;
+  auto idx = [&](int v) {
+    if (auto it = index.find(v); it != index.end()) return it->second;
+    ids.push_back(v);
+    return index[v] = static_cast<int>(ids.size()) - 1;
+  };
+  std::vector<std::array<int, 2>> constraints;
+  for (const std::vector<int>* lv : std::array<const std::vector<int>*, 2>{&lo.v, &ln.v}) {
+    const std::size_t m = lv->size();
+    for (std::size_t q = 0; q < m; ++q) constraints.push_back({idx((*lv)[q]), idx((*lv)[(q + 1) % m])});
+  }
+  std::vector<Vector2d> pts;
+  for (int v : ids) pts.push_back(store_.pos[v]);
+  const Triangulation tri = triangulate(pts, constraints);
+  if (!tri.extra.empty()) return false;  // the levels cross: no ring
+  auto inside = [&](const std::vector<int>& poly, const Vector2d& q) {
+    int wind = 0;
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      const Vector2d& u = store_.pos[poly[i]];
+      const Vector2d& w = store_.pos[poly[(i + 1) % poly.size()]];
+      if (u.y() <= q.y() && w.y() > q.y() && orient(u, w, q) > 0) ++wind;
+      if (u.y() > q.y() && w.y() <= q.y() && orient(u, w, q) < 0) --wind;
+    }
+    return wind != 0;
+  };
+  cells_.clear(), cell_column_.clear();
+  for (const auto& t : tri.triangles) {
+    std::vector<int> nodes{ids[t[0]], ids[t[1]], ids[t[2]]};
+    const Vector2d g = (pts[t[0]] + pts[t[1]] + pts[t[2]]) / 3.0;
+    if (!inside(lo.v, g) || inside(ln.v, g)) continue;
+    if (sigma_ < 0.0) std::swap(nodes[1], nodes[2]);  // oriented as the boundary
+    // The nearest column of the old level gives the ply direction.
+    int best = 0;
+    double dbest = 1e300;
+    for (int c = 0; c < n_; ++c) {
+      const Vector2d a = store_.pos[L_[c]], ab = store_.pos[R_[c]] - a;
+      const double u = std::clamp((g - a).dot(ab) / std::max(ab.squaredNorm(), tol_.length * tol_.length), 0.0, 1.0);
+      const double dd = (a + u * ab - g).squaredNorm();
+      if (dd < dbest) dbest = dd, best = c;
+    }
+    cells_.push_back({nodes, layer_->region, theta1_[best], layer_->spec.orientation});
+    cell_column_.push_back(best);
+  }
+  return !cells_.empty();
+}
+
+// Phase "checks" of a one-step layer: its column cells, or where one folds over, the ring fill.
+void LayerStack::check_cells_or_ring(double inside, double s_near) {
+  try {
+    check_cells();
+  } catch (const InputError&) {
+    if (!fill_ring()) throw;
+    check_tiling(inside, s_near);
+  }
+}
+
 // Phase "new rays": nodes created by trimming get their own mitred ray for the next layers.
 void LayerStack::new_rays() {
   const LevelPolyline lp(NL_, NR_);
@@ -656,7 +797,12 @@ void LayerStack::lay(const LayerInput& layer, int k, std::vector<Cell>& cells) {
     } catch (const InputError&) {
       rollback();
       one_step(Pinch::FillSmaller);
-      check_tiling(inside, trim.s_near);
+      try {
+        check_tiling(inside, trim.s_near);
+      } catch (const InputError&) {
+        if (!fill_ring()) throw;
+        check_tiling(inside, trim.s_near);
+      }
     }
   } else if (biggest_fan_ >= kBigFan) {
     // A closing wedge collapsed onto one point gives a fan of slivers; in steps the wedge is filled
@@ -668,10 +814,10 @@ void LayerStack::lay(const LayerInput& layer, int k, std::vector<Cell>& cells) {
     } catch (const InputError&) {
       rollback();
       one_step(Pinch::Report);
-      check_cells();
+      check_cells_or_ring(inside, trim.s_near);
     }
   } else {
-    check_cells();
+    check_cells_or_ring(inside, trim.s_near);
   }
   new_rays();
   cells.insert(cells.end(), cells_.begin(), cells_.end());

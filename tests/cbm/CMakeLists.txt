@@ -17,6 +17,7 @@ add_executable(test_cbm
   test_reader_checks.cpp
   test_resolution_warning.cpp
   test_windio.cpp
+  test_te_family.cpp
 )
 target_link_libraries(test_cbm PRIVATE cbm::cbm GTest::gtest_main cbm_warnings)
 target_compile_definitions(test_cbm PRIVATE CBM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
