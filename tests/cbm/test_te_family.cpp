@@ -187,7 +187,7 @@ static void run_family(bool web_laminates, bool strict, std::uint32_t seed) {
   std::mt19937 rng(seed);
   const int resolutions[3] = {300, 600, 1200};
   const char* names[5] = {"m", "EA", "GJ", "EI max", "EI min"};
-  int meshed = 0, rejected = 0;
+  int meshed = 0, rejected = 0, mixed = 0;
   std::array<double, 5> worst{};
   for (int k = 0; k < 12; ++k) {
     const Case cs = make_case(k, rng, web_laminates);
@@ -221,8 +221,10 @@ static void run_family(bool web_laminates, bool strict, std::uint32_t seed) {
         std::printf("    %-6s 300 %+.2e  600 %+.2e (relative to 1200)\n", names[q], props[0][q] / props[2][q] - 1,
                     props[1][q] / props[2][q] - 1);
       }
-    } else if (outcome[0] != "meshes") {
+    } else if (outcome[0] != "meshes" && outcome[1] != "meshes" && outcome[2] != "meshes") {
       ++rejected;
+    } else {
+      ++mixed;
     }
   }
   // Mesh-convergence error of these sections between 300 and 1200 without any trailing-edge
@@ -233,8 +235,9 @@ static void run_family(bool web_laminates, bool strict, std::uint32_t seed) {
     std::printf("  largest difference to 1200 of %s: %.2e (bound %.0e)\n", names[q], worst[q], bound[q]);
     if (strict) EXPECT_LE(worst[q], bound[q]) << names[q];
   }
-  std::printf("  trailing-edge family: %d meshed at 300, 600 and 1200, %d rejected at all three, %.1f s\n", meshed,
-              rejected, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  std::printf("  trailing-edge family%s: %d meshed at 300, 600 and 1200, %d rejected at all three, %d depend on the resolution, %.1f s\n",
+              web_laminates ? " with web laminates" : "", meshed, rejected, mixed,
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   if (strict) EXPECT_GE(meshed, 8);
 }
 
@@ -254,3 +257,39 @@ TEST(TrailingEdgeFamily, MeshesOrNamesThePly) {
 // (te_family_3, 6: 1e-4 .. 1.3e-3 on m, EA, EI, GJ) with a margin.
 TEST(TrailingEdgeFamily, DISABLED_SameOutcomeAtEveryResolution) { run_family(false, true, 20261224); }
 TEST(TrailingEdgeFamily, DISABLED_SameOutcomeWithSandwichWebLaminates) { run_family(true, true, 20261224); }
+
+// tests/cbm/data/iea15_like_r040.yaml: the IEA-15-240-RWT 0.4R station's shape (written for the
+// tests, see its header). Its pressure-side TE reinforcement ends at the obtuse corner of the TE face;
+// it meshed at 300..600 and failed at 800 and 1200 ("the offset folds over near s = 0.99") before the
+// run's nodes whose rays cross the face ended on it (corner ends, docs/section_meshing.md). Now it
+// meshes from 300 to 4x finer, and its properties converge: each against 1200.
+TEST(TrailingEdgeFamily, Iea15LikeStationAtEveryResolution) {
+  const SectionSpec spec = read_layup(std::string(CBM_SOURCE_DIR) + "/tests/cbm/data/iea15_like_r040.yaml");
+  const int res[4] = {300, 450, 800, 1200};
+  std::array<double, 5> p[4];
+  for (int r = 0; r < 4; ++r) {
+    MeshOptions o;
+    o.mesh_resolution = res[r];
+    const SectionModel m = build_section(spec, o);
+    validate_mesh(m.mesh, spec.source);
+    p[r] = frame_free(analyse(m.mesh, spec.source));
+  }
+  const char* names[5] = {"m", "EA", "GJ", "EI max", "EI min"};
+  // m, EA, EI: within the 300-vs-1200 differences of the family's cases without trailing-edge
+  // trouble (1e-5 .. 1.3e-3, printed by MeshesOrNamesThePly). GJ converges slowest (the 1 mm gelcoat
+  // and 2 mm skins have one element across: measured +3.3 %, +2.6 %, +0.7 % at 300, 450, 800): it
+  // must converge, its difference to 1200 falling with the resolution at least as 1 / resolution.
+  const double bound[5] = {2e-3, 2e-3, 0.0, 2e-3, 2e-3};
+  for (int q = 0; q < 5; ++q) {
+    std::printf("  iea15_like_r040 %-6s 300 %+.2e  450 %+.2e  800 %+.2e (relative to 1200)\n", names[q], p[0][q] / p[3][q] - 1,
+                p[1][q] / p[3][q] - 1, p[2][q] / p[3][q] - 1);
+    if (q == 2) {
+      const double d300 = std::abs(p[0][q] / p[3][q] - 1), d450 = std::abs(p[1][q] / p[3][q] - 1), d800 = std::abs(p[2][q] / p[3][q] - 1);
+      EXPECT_LT(d450, d300);
+      EXPECT_LT(d800, d450);
+      EXPECT_LE(d800, d300 * 300.0 / 800.0);
+      continue;
+    }
+    for (int r = 0; r < 3; ++r) EXPECT_NEAR(p[r][q] / p[3][q], 1.0, bound[q]) << names[q] << " at " << res[r];
+  }
+}
