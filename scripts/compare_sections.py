@@ -6,7 +6,7 @@ mesh_resolution and at a few others, and `cbm blade` on every shipped blade file
 blades, examples/windio/*.yaml), and records the 6x6 Timoshenko stiffness and the 6x6 mass matrix of
 every section that meshes (and the one-line error of every one that does not).
 
-  python3 scripts/compare_sections.py record CBM_EXECUTABLE OUT.json
+  python3 scripts/compare_sections.py record CBM_EXECUTABLE OUT.json   (about 2 min)
   python3 scripts/compare_sections.py compare BEFORE.json AFTER.json [--rtol 1e-9]
 
 `compare` prints, for every case, the largest relative difference over the entries of both matrices
@@ -73,10 +73,10 @@ def record(cbm, out):
                 bp = os.path.join(d, "beam_properties.json")
                 if rc != 0 or not os.path.exists(bp):
                     cases[rel] = {"error": last}
-                    continue
-                with open(bp) as f:
-                    for st in json.load(f)["stations"]:
-                        cases[f"{rel} r={st['r']:.4f}"] = entry(st["section"])
+                else:
+                    with open(bp) as f:
+                        for st in json.load(f)["stations"]:
+                            cases[f"{rel} r={st['r']:.4f}"] = entry(st["section"])
                 # Stations of the windIO test blade one by one: a station that fails must not hide the rest.
                 if "windio" in rel:
                     for r in [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0]:

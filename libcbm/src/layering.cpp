@@ -842,13 +842,8 @@ bool in_range(double s, double start, double end) {
 }
 
 std::vector<int> lay_layers(NodeStore& store, const std::vector<Station>& base, const std::vector<LayerInput>& layers,
-                            const LayerItem& item, std::vector<Cell>& cells) {
-  double extent = 0.0;
-  for (const auto& st : base) {
-    const Vector2d p = store.pos[st.node], p0 = store.pos[base[0].node];
-    extent = std::max({extent, std::abs(p.x() - p0.x()), std::abs(p.y() - p0.y())});
-  }
-  LayerStack stack(store, base, item, GeomTolerance::of_size(extent));
+                            const LayerItem& item, std::vector<Cell>& cells, const GeomTolerance& tol) {
+  LayerStack stack(store, base, item, tol);
   for (std::size_t k = 0; k < layers.size(); ++k) stack.lay(layers[k], static_cast<int>(k), cells);
   return stack.inner_boundary();
 }

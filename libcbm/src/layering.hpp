@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "cbm/cbm/layup.hpp"
+#include "geom_tolerance.hpp"
 #include "mesh_store.hpp"
 
 namespace cbm::section::detail {
@@ -24,8 +25,10 @@ struct LayerInput {
 /// closed, no repeated consecutive nodes; may be empty when the laminate fills the region).
 /// Rays are mitred at the boundary vertices; a ply drop is a step along the ray at the range end;
 /// swallowtails of a new inner boundary are trimmed (the laminate fills a closing wedge).
+/// `tol`: the section's geometric tolerance (geom_tolerance.hpp).
 std::vector<int> lay_layers(NodeStore& store, const std::vector<Station>& base,
-                            const std::vector<LayerInput>& layers, const LayerItem& item, std::vector<Cell>& cells);
+                            const std::vector<LayerInput>& layers, const LayerItem& item, std::vector<Cell>& cells,
+                            const GeomTolerance& tol);
 
 /// True when s lies in the range [start, end] (wrapping through 0 when start > end).
 bool in_range(double s, double start, double end);

@@ -142,9 +142,7 @@ class CurvedEdges {
 
 void assemble_mesh(const AssemblyInput& in, SectionMesh& mesh, std::vector<int>& element_region) {
   NodeStore& store = *in.store;
-  double extent = 0.0;
-  for (const auto& p : store.pos) extent = std::max({extent, std::abs(p.x()), std::abs(p.y())});
-  const double tol = 1e-10 * std::max(extent, 1e-300);
+  const double tol = in.tol.length;
   std::vector<int> rep = merge_nodes(store, tol);
   collapse_needles(store, *in.cells, rep);
 
@@ -165,7 +163,7 @@ void assemble_mesh(const AssemblyInput& in, SectionMesh& mesh, std::vector<int>&
       if (rep[w] == rep[u] || rep[w] == rep[v]) continue;
       const double t = (store.pos[w] - a).dot(dir) / len2;
       if (t <= 0.0 || t >= 1.0) continue;
-      if ((a + t * dir - store.pos[w]).norm() <= 10.0 * tol) between.emplace_back(t * len2, rep[w]);
+      if ((a + t * dir - store.pos[w]).norm() <= tol) between.emplace_back(t * len2, rep[w]);
     }
   };
   PolygonSet ps;
@@ -202,7 +200,7 @@ void assemble_mesh(const AssemblyInput& in, SectionMesh& mesh, std::vector<int>&
     std::vector<Vector2d> q;
     for (int v : nodes) q.push_back(store.pos[v]);
     const double a = signed_area(q);
-    if (std::abs(a) <= 1e-14 * extent * extent) continue;
+    if (std::abs(a) <= in.tol.area) continue;
     if (a < 0.0) std::reverse(nodes.begin(), nodes.end());
     ps.nodes.push_back(nodes);
     ps.region.push_back(cell.region);

@@ -8,6 +8,7 @@
 
 #include "cbm/beam/section_mesh.hpp"
 #include "cbm/cbm/section_builder.hpp"
+#include "geom_tolerance.hpp"
 #include "mesh_store.hpp"
 #include "trim_overlay.hpp"
 
@@ -34,6 +35,7 @@ struct AssemblyInput {
   const DiscOverlay* overlay = nullptr;
   MeshOrder order = MeshOrder::Linear;
   std::string source;
+  GeomTolerance tol;  // the section's geometric tolerance
 };
 
 /// Fills mesh.nodes and mesh.elements (materials from the regions) and element_region.

@@ -183,7 +183,9 @@ SectionModel build_section(const SectionSpec& spec, const MeshOptions& options) 
   std::vector<Station> base;
   for (std::size_t i = 0; i < sc.points.size(); ++i) base.push_back({b.store.add(sc.points[i]), sc.s[i]});
 
-  const std::vector<int> inner = detail::lay_layers(b.store, base, b.layer_inputs(0), {src, 0}, b.cells);
+  // The one geometric tolerance of this section (geom_tolerance.hpp), for every phase.
+  const detail::GeomTolerance tol = detail::GeomTolerance::of_points(sc.points);
+  const std::vector<int> inner = detail::lay_layers(b.store, base, b.layer_inputs(0), {src, 0}, b.cells, tol);
   // Segment 0's first rays start at the stations, in order (layering.hpp): the outer curve's bulge
   // between stations lets quadratic elements follow the curve.
   detail::OuterStations outer;
@@ -212,7 +214,7 @@ SectionModel build_section(const SectionSpec& spec, const MeshOptions& options) 
     if (!inner.empty()) cavities.push_back({0, inner});
     else if (spec.segments[0].filler) throw InputError(src, vanished(spec, 0), "no cavity is left for the filler");
   } else {
-    const detail::WebSplit ws = detail::split_by_webs(b.store, b.curve, inner, spec.webs, b.h, src, b.edge_splits);
+    const detail::WebSplit ws = detail::split_by_webs(b.store, b.curve, inner, spec.webs, b.h, src, b.edge_splits, tol);
     b.web_lines = ws.lines;
     for (std::size_t k = 0; k < ws.segments.size(); ++k) {
       const int seg = static_cast<int>(k) + 1;
@@ -222,7 +224,7 @@ SectionModel build_section(const SectionSpec& spec, const MeshOptions& options) 
         else st.back().web = s.web;  // the edge that follows the repeated node
       }
       while (st.size() > 1 && st.back().node == st.front().node) st.pop_back();
-      const auto core = detail::lay_layers(b.store, st, b.layer_inputs(seg), {src, seg}, b.cells);
+      const auto core = detail::lay_layers(b.store, st, b.layer_inputs(seg), {src, seg}, b.cells, tol);
       if (!core.empty()) cavities.push_back({seg, core});
       else if (seg < static_cast<int>(spec.segments.size()) && spec.segments[seg].filler)
         throw InputError(src, vanished(spec, seg), "no cavity is left for the filler");
@@ -281,6 +283,7 @@ SectionModel build_section(const SectionSpec& spec, const MeshOptions& options) 
   in.outer = outer.bulge.empty() ? nullptr : &outer;
   in.order = options.order;
   in.source = src;
+  in.tol = tol;
   detail::assemble_mesh(in, model.mesh, model.element_region);
   if (model.mesh.elements.empty()) throw InputError(src, "section", "nothing to mesh: no layers and no filler");
   for (std::size_t e = 0; e < model.mesh.elements.size(); ++e) {

@@ -12,7 +12,7 @@ using Eigen::Vector2d;
 
 WebSplit split_by_webs(NodeStore& store, const OuterCurve& curve, const std::vector<int>& inner_in,
                        const std::vector<WebSpec>& webs, double h, const std::string& source,
-                       std::map<std::pair<int, int>, std::vector<int>>& edge_splits) {
+                       std::map<std::pair<int, int>, std::vector<int>>& edge_splits, const GeomTolerance& tol) {
   auto web_item = [](const WebSpec& w) { return "web " + std::to_string(w.id); };
   if (inner_in.size() < 3)
     throw InputError(source, web_item(webs.front()), "segment 0 leaves no cavity for the webs to split");
@@ -30,7 +30,7 @@ WebSplit split_by_webs(NodeStore& store, const OuterCurve& curve, const std::vec
     // trailing edge over the suction side to the leading edge), so the side in front of the web is
     // the one that does not contain s = 0.
     const Vector2d A = curve.point(std::min(w.s0, w.s1)), B = curve.point(std::max(w.s0, w.s1));
-    if ((B - A).norm() <= 1e-9 * curve.length())
+    if ((B - A).norm() <= tol.length)
       throw InputError(source, web_item(w), "both ends at the same point of the outer curve");
     struct Hit {
       double t;

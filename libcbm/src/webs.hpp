@@ -9,6 +9,7 @@
 #include "cbm/cbm/geometry.hpp"
 #include "cbm/cbm/layup.hpp"
 #include "layering.hpp"
+#include "geom_tolerance.hpp"
 #include "mesh_store.hpp"
 
 namespace cbm::section::detail {
@@ -23,6 +24,6 @@ struct WebSplit {
 /// the web when it misses the cavity or crosses another web.
 WebSplit split_by_webs(NodeStore& store, const OuterCurve& curve, const std::vector<int>& inner,
                        const std::vector<WebSpec>& webs, double h, const std::string& source,
-                       std::map<std::pair<int, int>, std::vector<int>>& edge_splits);
+                       std::map<std::pair<int, int>, std::vector<int>>& edge_splits, const GeomTolerance& tol);
 
 }  // namespace cbm::section::detail
