@@ -628,7 +628,9 @@ double LayerStack::check_cells() {
     for (int v : poly) q.push_back(store_.pos[v]);
     const double a = sigma_ * signed_area(q);
     if (std::abs(a) <= tol_.area) continue;
-    if (a < 0.0)
+    // Inverted, or a bow-tie (the end of a ply whose ray passes its neighbour's: positive net area,
+    // but no element can be made of it).
+    if (a < 0.0 || (q.size() > 3 && !is_simple(q)))
       throw InputError(item_.source, who_,
                        "the offset folds over near s = " + std::to_string(smid_[cell_column_[c]]) +
                            " (layer thicker than the local radius of curvature or the cavity)");
