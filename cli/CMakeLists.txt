@@ -1,5 +1,5 @@
 # The `cbm` executable: one file per subcommand, registered in main.cpp.
-add_executable(cbm main.cpp print_matrices.cpp cmd_solve.cpp cmd_fanplot.cpp cmd_modes.cpp rotor_options.cpp cmd_section.cpp cmd_blade.cpp cmd_aero.cpp)
+add_executable(cbm main.cpp print_matrices.cpp cmd_solve.cpp cmd_fanplot.cpp cmd_modes.cpp rotor_options.cpp progress.cpp cmd_section.cpp cmd_blade.cpp cmd_aero.cpp)
 target_link_libraries(cbm PRIVATE cbm::rotor fmt::fmt nlohmann_json::nlohmann_json cbm_warnings)
 # `cbm mc` (issue 12): Monte-Carlo studies through libmc.
 target_sources(cbm PRIVATE cmd_mc.cpp)

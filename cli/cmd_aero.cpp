@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "cbm/dyn/aeroelastic.hpp"
+#include "cbm/rotor/aero_outputs.hpp"
 #include "cbm/rotor/flight_strength.hpp"
 #include "cbm/rotor/rotor_analysis.hpp"
 #include "cbm/error.hpp"
@@ -86,7 +87,7 @@ void add_hover(CLI::App& app) {
     const RotorAnalysis ra = read_rotor_with_sections(*opt);
     const dyn::RotorModel& rotor = ra.rotor;
     const AnalysedBlade& sections = ra.sections;
-    const dyn::AeroelasticInputs& in = aeroelastic_inputs(ra, "hover");
+    aeroelastic_inputs(ra, "hover");  // the missing block said before the options are looked at
     if (!opt->collective.empty() && !opt->ct.empty()) throw InputError("", "--collective, --ct", "give one of them");
     dyn::HoverSpec spec;
     if (!opt->collective.empty()) spec.collective_deg = parse_sweep(opt->collective, "--collective");
@@ -96,10 +97,10 @@ void add_hover(CLI::App& app) {
     for (double c : spec.ct)
       if (!(c > 0)) throw InputError("", "--ct", "thrust coefficients must be positive");
     const auto t1 = std::chrono::steady_clock::now();
-    const dyn::HoverResult h = dyn::analyse_hover(rotor, in, spec, analysis_options(*opt));
+    opt->progress.line(fmt::format("hover: solving {} points", spec.ct.empty() ? spec.collective_deg.size() : spec.ct.size()));
+    const dyn::HoverResult h = analyse_hover(ra, spec, analysis_options(*opt));
     const std::filesystem::path dir = output_dir(opt->outdir);
-    dyn::write_hover_json(h, dir / "hover.json");
-    dyn::write_hover_svgs(h, dir);
+    write_hover_outputs(ra, h, dir);
     std::cout << fmt::format("{}: hover, {} blades, {:g} rpm, solidity {:.4f}\n", rotor.name, rotor.blades, rotor.nominal_rpm, h.solidity);
     std::cout << fmt::format("  {:>8} {:>8} {:>9} {:>10} {:>7} {:>8} {:>9} {:>9} {:>10}\n", "theta0", "th75", "CT", "CP", "FM",
                              "lambda", "coning", "tip flap", "converged");
@@ -114,7 +115,7 @@ void add_hover(CLI::App& app) {
     if (const std::string s = summary(sections); !s.empty()) std::cout << s << '\n';
     std::cout << fmt::format("time: rotor file and sections {:.2f} s, hover {:.2f} s ({} points)\n", secs(t0, t1), h.seconds,
                              h.points.size());
-    std::cout << "wrote " << (dir / "hover.json").string() << ", hover_ct_cp.svg, hover_figure_of_merit.svg, hover_spanwise.svg\n";
+    std::cout << "wrote " << (dir / "hover.json").string() << ", hover.csv, hover_ct_cp.svg, hover_figure_of_merit.svg, hover_spanwise.svg\n";
     if (bad) throw NumericalError(fmt::format("{}: hover: {} of {} points did not converge (see converged in hover.json)", opt->input,
                                               bad, h.points.size()));
   });
@@ -155,10 +156,10 @@ void add_flight(CLI::App& app) {
     dyn::AeroelasticOptions options = analysis_options(*opt);
     if (opt->strength) options.section_load_stations = flight_strength_stations(rotor, sections, opt->input);
     const auto t1 = std::chrono::steady_clock::now();
-    const dyn::FlightResult f = dyn::analyse_flight(rotor, in, spec, options);
+    opt->progress.line("flight: trimming and solving the periodic response");
+    const dyn::FlightResult f = analyse_flight(ra, spec, options);
     const std::filesystem::path dir = output_dir(opt->outdir);
-    dyn::write_flight_json(f, dir / "flight.json");
-    dyn::write_flight_svgs(f, dir);
+    write_flight_outputs(ra, f, dir);
     std::cout << fmt::format("{}: forward flight, mu {:.4f} (V {:.1f} m/s), shaft {:.3f} deg, trim {}: {}\n", rotor.name, f.mu,
                              f.speed_mps, f.shaft_deg, dyn::to_string(f.trim_type),
                              f.converged ? fmt::format("converged in {} iterations", f.iterations)
@@ -180,9 +181,10 @@ void add_flight(CLI::App& app) {
     std::cout << fmt::format("time: rotor file and sections {:.2f} s, flight {:.2f} s ({} harmonics, {} azimuths, {} inflow states)\n",
                              secs(t0, t1), f.seconds, f.harmonics, f.time_points, f.inflow_states);
     std::cout << "wrote " << (dir / "flight.json").string()
-              << ", flight_tip_response.svg, flight_section_loads.svg, flight_hub_loads.svg, flight_disk_alpha.svg, flight_disk_m2cn.svg\n";
+              << ", flight_airloads.csv, flight_tip_response.svg, flight_section_loads.svg, flight_hub_loads.svg, flight_disk_alpha.svg, flight_disk_m2cn.svg\n";
     if (opt->strength && f.converged) {
       const auto t2 = std::chrono::steady_clock::now();
+      opt->progress.line("flight: ply strength over the revolution");
       const BladeStrength bs = write_flight_strength(rotor, sections, f, dir, opt->jobs);
       print_warnings(bs.warnings);
       std::cout << flight_strength_summary(bs) << '\n';

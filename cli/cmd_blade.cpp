@@ -17,6 +17,7 @@
 #include "cbm/cbm/blade_analysis.hpp"
 #include "cbm/rotor/blade_outputs.hpp"
 #include "cbm/cbm/blade_strength.hpp"
+#include "cbm/rotor/input_checks.hpp"
 #include "commands.hpp"
 #include "rotor_options.hpp"
 
@@ -93,6 +94,7 @@ void add_blade(CLI::App& app) {
     int jobs = default_jobs();
     int resolution = 0;
     std::string stations;
+    Progress progress;  // --quiet
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("blade", "Mesh and analyse every station of a SONATA or windIO blade file");
@@ -104,6 +106,7 @@ void add_blade(CLI::App& app) {
   cmd->add_option("--stations", opt->stations,
                   "r/R of the stations, comma separated (R1,R2,...): overrides the file's (a windIO file is built at any "
                   "r; a SONATA file has layups only at its sections)");
+  opt->progress.add_quiet_flag(*cmd);
   auto strength_loads = std::make_shared<std::string>();  // strength (issue 11)
   cmd->add_option("--loads", *strength_loads,
                   "CSV of section loads per station and load case: r F1 F2 F3 M1 M2 M3 [-, N, N m] (or r psi_deg F1 ...): "
@@ -115,7 +118,11 @@ void add_blade(CLI::App& app) {
     bo.jobs = opt->jobs;
     bo.mesh_resolution = opt->resolution;
     bo.stations = parse_stations(opt->stations);
+    check_jobs(opt->jobs, "--jobs");
+    bo.on_station = opt->progress.sections();
+    opt->progress.line("reading " + opt->input);
     const AnalysedBlade ab = analyse_blade(opt->input, bo);
+    opt->progress.line("writing the outputs");
     print_warnings(ab.warnings);
     const std::filesystem::path dir = make_output_dir(opt->dir);
     const BladeOutputs written = write_blade_outputs(ab, dir);

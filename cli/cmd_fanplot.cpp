@@ -58,6 +58,7 @@ void add_fanplot(CLI::App& app) {
     const dyn::RotorModel& rotor = ra.rotor;
     const auto t1 = std::chrono::steady_clock::now();
     const std::filesystem::path dir = make_output_dir(opt->outdir);
+    opt->progress.line("fanplot: modes over the rotor speeds");
     const FanPlotAnalysis fa = analyse_fanplot(rotor, speeds, opt->modes_options());
     print_warnings(fa.warnings);
     const dyn::FanPlot& fp = fa.fanplot;

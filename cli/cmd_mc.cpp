@@ -12,6 +12,7 @@
 
 #include "cbm/mc/run.hpp"
 #include "commands.hpp"
+#include "progress.hpp"
 
 namespace cbm::cli {
 
@@ -20,6 +21,7 @@ void add_mc(CLI::App& app) {
     std::string study, outdir = ".";
     int jobs = 0;
     bool resume = false, no_pictures = false;
+    Progress progress;  // --quiet
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("mc", "Monte-Carlo uncertainty study (samples in DIR/samples.sqlite, summary.json, pictures)");
@@ -29,6 +31,7 @@ void add_mc(CLI::App& app) {
       ->check(CLI::Range(1, 256));
   cmd->add_flag("--resume", opt->resume, "continue DIR/samples.sqlite: skip the samples it has (the study must be unchanged)");
   cmd->add_flag("--no-pictures", opt->no_pictures, "write summary.json only");
+  opt->progress.add_quiet_flag(*cmd);
   cmd->callback([opt] {
     const mc::Study study = mc::read_study(opt->study);
     const bool root = [] {
@@ -44,14 +47,20 @@ void add_mc(CLI::App& app) {
     ro.jobs = opt->jobs > 0 ? opt->jobs : mpi ? 1 : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     ro.resume = opt->resume;
     ro.pictures = !opt->no_pictures;
-    ro.progress = root && isatty(STDERR_FILENO);  // quiet when not a terminal
+    // A line that says the run is alive (flushed lines when stderr is a pipe or a file), off with --quiet.
+    ro.progress = root && !opt->progress.quiet();
+    ro.progress_in_place = isatty(STDERR_FILENO);
+    if (root) {
+      // The study's line first and at once: the baseline alone can take minutes.
+      std::cout << fmt::format("{}: {} samples ({} sampling, seed {}), {} parameters, stages", study.source, study.samples,
+                               mc::to_string(study.sampling), study.seed, study.parameters.size());
+      for (auto k : study.stages) std::cout << ' ' << mc::to_string(k);
+      std::cout << std::endl;
+      opt->progress.line("baseline: reading the rotor and meshing and solving its sections");
+    }
     ro.log = root ? &std::cerr : nullptr;
     const mc::RunReport r = mc::run_study(study, ro);
     if (!r.root) return;
-    std::cout << fmt::format("{}: {} samples ({} sampling, seed {}), {} parameters, stages", study.source, r.total,
-                             mc::to_string(study.sampling), study.seed, study.parameters.size());
-    for (auto k : study.stages) std::cout << ' ' << mc::to_string(k);
-    std::cout << '\n';
     std::cout << fmt::format("baseline: meshed and solved in {:.2f} s\n", r.baseline_s);
     if (r.existing > 0) std::cout << fmt::format("resumed: {} samples were in the database\n", r.existing);
     if (r.computed > 0)

@@ -5,11 +5,13 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "cbm/rotor/input_checks.hpp"
 #include "cbm/rotor/rotor_analysis.hpp"
 #include "cbm/error.hpp"
 #include "commands.hpp"
@@ -19,21 +21,25 @@ namespace cbm::cli {
 
 void add_modes(CLI::App& app) {
   struct Options : RotorOptions {
-    double rpm = -1.0;  // < 0: the rotor file's nominal speed
+    std::optional<double> rpm;  // none: the rotor file's nominal speed
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("modes", "Natural frequencies and mode shapes at the nominal (or a given) rotor speed");
   add_rotor_options(*cmd, *opt, "modes.json, modes.csv, mode_shapes.csv, mode_shapes.svg",
                     "number of modes, at least 1 (default: the rotor file's fanplot.modes)");
   cmd->add_option("--rpm", opt->rpm, "rotor speed [rev/min] (default: the rotor file's speed.rpm)")
-      ->check(CLI::NonNegativeNumber);
+;  // checked by analyse_modes (finite, >= 0), as for Rotor.modes(rpm=)
   cmd->callback([opt] {
     const auto t0 = std::chrono::steady_clock::now();
+    if (opt->rpm) check_rpm(*opt->rpm, "--rpm");  // before the rotor file's sections are solved
     const RotorAnalysis ra = read_rotor_with_sections(*opt);
     const dyn::RotorModel& rotor = ra.rotor;
     const auto t1 = std::chrono::steady_clock::now();
     const std::filesystem::path dir = make_output_dir(opt->outdir);
-    const ModesAnalysis ma = analyse_modes(rotor, opt->rpm, opt->modes_options());
+    RotorModesOptions mo = opt->modes_options();
+    mo.rpm_item = "--rpm";
+    opt->progress.line("modes: steady state and eigen solution");
+    const ModesAnalysis ma = analyse_modes(rotor, opt->rpm, mo);
     print_warnings(ma.warnings);
     const dyn::Modes& modes = ma.modes;
     write_modes_outputs(rotor, ma, dir);

@@ -95,7 +95,8 @@ void add_section(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("section", "Mesh and analyse a section layup file (layups/*.yaml)");
   cmd->add_option("LAYUP", opt->input, "section layup file (FORMATS.md section 1)")->required();
   add_output_dir_option(*cmd, opt->dir, "<name>.json, <name>.svg (and <name>.sg)");
-  cmd->add_option("--mesh-resolution", opt->resolution, "element edges along the outer curve (overrides the file)");
+  cmd->add_option("--mesh-resolution", opt->resolution, "element edges along the outer curve (overrides the file)")
+      ->check(CLI::Range(1, 1000000));
   cmd->add_option("--order", opt->order, "element order: linear (default) or quadratic")
       ->check(CLI::IsMember({"linear", "quadratic"}));
   cmd->add_flag("--export-vabs", opt->export_vabs, "also write the VABS input file <name>.sg");

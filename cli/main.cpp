@@ -1,6 +1,7 @@
 // cbm: command-line front end of the composite blade toolkit.
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -61,6 +62,19 @@ int main(int argc, char** argv) {
   cbm::cli::add_mc(app);
   cbm::cli::add_vibration(app);
   cbm::cli::add_airfoil(app);
+  // A word that is no command would reach CLI11 as a stray positional ("A subcommand is required").
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string names;
+    bool known = false;
+    for (const CLI::App* c : app.get_subcommands({})) {
+      names += (names.empty() ? "" : ", ") + c->get_name();
+      known = known || c->get_name() == argv[1];
+    }
+    if (!known) {
+      std::cerr << "cbm: error: '" << argv[1] << "' is not a command (commands: " << names << "; cbm --help)\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -8,6 +8,7 @@
 
 #include "cbm/cbm/section_analysis.hpp"
 #include "cbm/error.hpp"
+#include "cbm/rotor/input_checks.hpp"
 
 namespace cbm::cli {
 
@@ -18,7 +19,7 @@ void add_output_dir_option(CLI::App& cmd, std::string& dir, const std::string& w
 void add_jobs_option(CLI::App& cmd, int& jobs) {
   cmd.add_option("--jobs", jobs,
                  fmt::format("SONATA blade: sections analysed in parallel (default: the hardware threads, {})", default_jobs()))
-      ->check(CLI::Range(1, 256));
+      ->check(CLI::Range(1, kMaxJobs));
 }
 
 std::filesystem::path make_output_dir(const std::string& dir) { return cbm::make_output_dir(dir, "-o"); }
@@ -48,6 +49,7 @@ void add_rotor_options(CLI::App& cmd, RotorOptions& opt, const std::string& outp
                  "(undeformed blade, tension from equilibrium)")
       ->check(CLI::IsMember({"nonlinear", "linear"}));
   cmd.add_flag("--no-coriolis", opt.no_coriolis, "leave out the Coriolis coupling (symmetric eigenproblem)");
+  opt.progress.add_quiet_flag(cmd);
 }
 
 RotorModesOptions RotorOptions::modes_options() const {
@@ -61,7 +63,9 @@ RotorModesOptions RotorOptions::modes_options() const {
 }
 
 RotorAnalysis read_rotor_with_sections(const RotorOptions& opt) {
-  RotorAnalysis a = read_rotor(opt.input, opt.jobs);
+  check_jobs(opt.jobs, "--jobs");
+  opt.progress.line("reading " + opt.input);
+  RotorAnalysis a = read_rotor(opt.input, opt.jobs, opt.progress.sections());
   print_warnings(a.rotor.warnings);
   return a;
 }

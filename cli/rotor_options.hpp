@@ -11,6 +11,7 @@
 #include "cbm/rotor/rotor_analysis.hpp"
 #include "cbm/dyn/modes.hpp"
 #include "cbm/dyn/steady_state.hpp"
+#include "progress.hpp"
 
 namespace CLI {
 class App;
@@ -36,6 +37,7 @@ struct RotorOptions {
   int jobs = default_jobs();
   std::string steady = "nonlinear";
   bool no_coriolis = false;
+  Progress progress;  // --quiet
 
   dyn::SteadyModel steady_model() const {
     return steady == "linear" ? dyn::SteadyModel::Linear : dyn::SteadyModel::Nonlinear;
@@ -45,11 +47,11 @@ struct RotorOptions {
   RotorModesOptions modes_options() const;
 };
 
-/// ROTOR, -o, --modes, --elements, --jobs, --steady and --no-coriolis on `cmd`.
+/// ROTOR, -o, --modes, --elements, --jobs, --steady, --no-coriolis and --quiet on `cmd`.
 void add_rotor_options(CLI::App& cmd, RotorOptions& opt, const std::string& outputs, const std::string& modes_help);
 
-/// Reads the rotor file (cbm::read_rotor: a SONATA blade's sections meshed and solved with --jobs)
-/// and prints its warnings.
+/// Reads the rotor file (cbm::read_rotor: a SONATA blade's sections meshed and solved with --jobs,
+/// with progress lines) and prints its warnings.
 RotorAnalysis read_rotor_with_sections(const RotorOptions& opt);
 
 }  // namespace cbm::cli

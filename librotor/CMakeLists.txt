@@ -13,6 +13,8 @@ add_library(cbm_rotor
   src/blade_dyn.cpp
   src/blade_outputs.cpp
   src/rotor_analysis.cpp
+  src/input_checks.cpp
+  src/aero_outputs.cpp
   src/flight_strength.cpp
 )
 add_library(cbm::rotor ALIAS cbm_rotor)

@@ -422,10 +422,21 @@ void validate(const C81Table& t) {
   check_coefficient(t.source, "cl", t.cl);
   check_coefficient(t.source, "cd", t.cd);
   check_coefficient(t.source, "cm", t.cm);
+  // Profile drag is dissipation: a negative cd (a sign slip, a column shifted) would feed power into
+  // the rotor without a word. Zero is allowed (ideal-fluid test tables).
+  const C81Coefficient& cd = t.cd;
+  for (std::size_t i = 0; i < cd.alpha_deg.size(); ++i)
+    for (std::size_t j = 0; j < cd.mach.size(); ++j)
+      if (const double v = cd.values[i * cd.mach.size() + j]; v < 0.0)
+        throw InputError(t.source, "cd table",
+                         fmt::format("cd = {:g} at alpha {:g} deg, Mach {:g}: drag coefficients must not be negative", v,
+                                     cd.alpha_deg[i], cd.mach[j]));
 }
 
 C81Table read_c81(const std::filesystem::path& file) {
   const std::string src = file.string();
+  if (std::error_code ec; std::filesystem::is_directory(file, ec))
+    throw InputError(src, "", "is a directory, not a C81 table file");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(src, "", "cannot read the file");
   std::vector<std::string> lines;

@@ -330,6 +330,13 @@ std::string strength_json(const SectionStrength& s, const SectionStrengthRun& ru
   j["min_strength_ratio"] = ratios;
   j["critical"] = critical;
   j["warnings"] = s.warnings();
+  // The CSV beside this file has no room for units in its header (its column names are a contract
+  // of their own); they are given here for both.
+  j["units"] = {{"loads", "F1 F2 F3: force, M1 M2 M3: force x length, in the units of the material constants and the mesh"},
+                {"x2", "length of the mesh (m in SI)"}, {"x3", "length of the mesh (m in SI)"},
+                {"stress", "the material constants' stress unit (Pa in SI)"}, {"strain", "-"},
+                {"index", "- (failure index, 1 at failure)"}, {"ratio", "- (factor on the load case at first failure)"},
+                {"psi_deg", "deg"}};
   return j.dump(indent);
 }
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <mutex>
 #include <optional>
 
 #include <fmt/format.h>
@@ -26,12 +27,18 @@ AnalysedBlade analyse_blade(BladeSpec spec, const BladeAnalysisOptions& options)
   // and libbeam's concurrency test checks that parallel solves are bitwise equal to sequential ones.
   // The first failing station in span order is rethrown (parallel_for), whatever `jobs`.
   const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(n)));
+  std::mutex progress_mutex;
+  std::size_t done = 0;
   parallel_for(n, jobs, [&](std::size_t i, int) {
     MeshOptions mo;
     mo.mesh_resolution = options.mesh_resolution;
     models[i] = build_section(out.spec.stations[i].section, mo);
     props[i] = analyse(models[i]->mesh, file + " (station r = " + fmt::format("{}", out.spec.stations[i].r) + ")");
     props[i].name = out.spec.stations[i].section.name;
+    if (options.on_station) {
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      options.on_station(++done, n, out.spec.stations[i].r);
+    }
   });
   for (std::size_t i = 0; i < n; ++i)
     out.stations.push_back({out.spec.stations[i].r, std::move(*models[i]), std::move(props[i])});

@@ -9,6 +9,8 @@
 #include <string_view>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "blade_common.hpp"
 #include "layup_yaml.hpp"
 #include "windio_reader.hpp"
@@ -52,6 +54,18 @@ std::string fmt_number(double v) {
   return buf;
 }
 
+/// SONATA twist is in radians; real blades twist by less than 45 deg (0.79 rad) from root to tip
+/// (helicopters -8..-18 deg, wind turbines up to about 20 deg). A table beyond that is most likely in
+/// degrees, and would be read as rotations of tens of radians: legal, but said.
+void warn_degree_twist(const YamlCtx& ctx, const detail::Table& twist, const std::string& path) {
+  constexpr double kLargestTwist = std::numbers::pi / 4;  // [rad]
+  double worst = 0.0;
+  for (double v : twist.values) worst = std::max(worst, std::abs(v));
+  if (worst > kLargestTwist)
+    ctx.warn(fmt::format("{}: {}: values up to {} rad ({:.0f} deg): SONATA twist is in radians, these look like degrees", ctx.source, path,
+                         fmt_number(worst), worst * 180.0 / std::numbers::pi));
+}
+
 BladeSpec parse_sonata_blade(const YAML::Node& root, const std::string& source, const BladeReadOptions& options) {
   BladeSpec blade;
   YamlCtx ctx{source, &blade.warnings};
@@ -73,6 +87,7 @@ BladeSpec parse_sonata_blade(const YAML::Node& root, const std::string& source, 
   ctx.check_keys(shape, sp, kShapeKeys, kShapeIgnored);
   const detail::Table chord = detail::table(ctx, shape, "chord", sp);
   const detail::Table twist = detail::table(ctx, shape, "twist", sp);
+  warn_degree_twist(ctx, twist, sp + ".twist");
   const detail::Table pitch = detail::table(ctx, shape, "pitch_axis", sp);
   blade.axis = detail::read_blade_axis(ctx, shape, sp);
   const detail::AirfoilPositions afp = detail::read_airfoil_positions(ctx, shape, sp);
@@ -87,6 +102,13 @@ BladeSpec parse_sonata_blade(const YAML::Node& root, const std::string& source, 
     const std::string p = ip + ".sections[" + std::to_string(k) + "]";
     positions.push_back(ctx.number(ctx.require(sections[k], "position", p), p + ".position"));
   }
+  // Two sections at one position would be meshed and solved, and the blade's exports (Dymore,
+  // BeamDyn: strictly increasing stations) would fail only after all the work: refused here.
+  for (std::size_t k = 0; k < positions.size(); ++k)
+    for (std::size_t j = 0; j < k; ++j)
+      if (std::abs(positions[k] - positions[j]) <= kStationMatch)
+        ctx.fail(ip + ".sections[" + std::to_string(k) + "].position",
+                 fmt::format("{} is the position of sections[{}] too: one section per position", fmt_number(positions[k]), j));
   // Requested stations (FORMATS.md section 5): a SONATA file describes a layup only at its sections,
   // so each requested r must be one of them.
   std::vector<char> wanted(sections.size(), options.stations.empty() ? 1 : 0);

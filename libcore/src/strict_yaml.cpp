@@ -2,6 +2,8 @@
 #include "cbm/core/strict_yaml.hpp"
 
 #include <algorithm>
+#include <filesystem>
+#include <system_error>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -154,6 +156,8 @@ void KeySchema::check_map(const YAML::Node& n, const std::string& level, const s
 }
 
 YAML::Node load_strict_yaml(const StrictYaml& ctx) {
+  // A directory opens as a stream on Linux and fails inside the parser with libstdc++'s words.
+  if (std::error_code ec; std::filesystem::is_directory(ctx.file(), ec)) ctx.fail("", "is a directory, not a file");
   YAML::Node doc;
   try {
     doc = YAML::LoadFile(ctx.file());

@@ -41,6 +41,9 @@ std::string fanplot_json(const FanPlot& fp, int indent) {
     e["energy_shares"] = shares_json(m.energy_share);
     j["modes"].push_back(e);
   }
+  j["units"] = {{"nominal_rpm", "rev/min"}, {"speeds_rpm", "rev/min"}, {"frequency_hz", "Hz"},
+                {"per_rev", "- (frequency over rotor speed)"}, {"motion_shares", "- (kinetic-energy fractions, sum 1)"},
+                {"energy_shares", "- (strain-energy fractions, sum 1)"}};
   return j.dump(indent);
 }
 

@@ -63,6 +63,9 @@ std::string modes_json(const Modes& modes, int indent) {
     e["energy_shares"] = shares_json(m.energy_share);
     j["modes"].push_back(e);
   }
+  j["units"] = {{"rpm", "rev/min"}, {"frequency_hz", "Hz"}, {"per_rev", "- (frequency over rotor speed)"},
+                {"damping_ratio", "- (of critical)"}, {"motion_shares", "- (kinetic-energy fractions, sum 1)"},
+                {"energy_shares", "- (strain-energy fractions, sum 1)"}};
   return j.dump(indent);
 }
 

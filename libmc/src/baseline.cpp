@@ -142,6 +142,7 @@ Baseline load_baseline(const Study& study, int jobs) {
   b.aeroelastic = std::move(ra.aeroelastic);
   b.hover = std::move(ra.hover);
   b.flight = std::move(ra.flight);
+  b.aero_defaults = ra.aero_defaults;
   // The rotor layer appends the SONATA stations after any inboard stations, matrices unchanged.
   const auto& all = b.rotor.blade.stations;
   if (all.size() < b.stations.size()) throw InputError(study.rotor.string(), "blade", "fewer stations than sections");

@@ -14,6 +14,7 @@
 #include "cbm/mc/plots.hpp"
 #include "cbm/mc/sha256.hpp"
 #include "run_detail.hpp"
+#include "cbm/rotor/aero_outputs.hpp"
 
 namespace cbm::mc {
 
@@ -79,20 +80,23 @@ void Recorder::record(const StoredSample& s, const SampleResult* timing) {
   if (timing) sum_sections_ += timing->sections_s, ++timed_;
   if (!options_.progress) return;
   const auto now = std::chrono::steady_clock::now();
-  if (computed_ < static_cast<int>(todo_) && now - last_ < std::chrono::milliseconds(250)) return;
+  const auto interval = options_.progress_in_place ? std::chrono::duration<double>(0.25)
+                                                   : std::chrono::duration<double>(options_.progress_interval_s);
+  if (computed_ < static_cast<int>(todo_) && printed_ && now - last_ < interval) return;
   last_ = now;
   const double el = std::chrono::duration<double>(now - t0_).count();
   const double rate = el > 0 ? computed_ / el : 0.0;
   const double left = rate > 0 ? (static_cast<double>(todo_) - computed_) / rate : 0.0;
   const int eta = static_cast<int>(std::lround(left));
-  std::cerr << fmt::format("\rcbm mc: {}/{} samples, {:.2f} samples/s, ETA {}:{:02d}:{:02d}   ", existing_ + computed_,
-                           total_, rate, eta / 3600, eta / 60 % 60, eta % 60)
-            << std::flush;
+  const std::string text = fmt::format("cbm mc: {}/{} samples, {:.2f} samples/s, ETA {}:{:02d}:{:02d}", existing_ + computed_,
+                                       total_, rate, eta / 3600, eta / 60 % 60, eta % 60);
+  if (options_.progress_in_place) std::cerr << '\r' << text << "   " << std::flush;
+  else std::cerr << text << std::endl;
   printed_ = true;
 }
 
 void Recorder::end_progress() {
-  if (printed_) std::cerr << '\n';
+  if (printed_ && options_.progress_in_place) std::cerr << '\n';
   printed_ = false;
 }
 
@@ -120,7 +124,9 @@ Summary finish(const Study& study, const Prepared& p, SampleStore& store, const 
                        "stored inputs differ from the study's design (database of another study or build)");
   }
   Summary s = summarise(rows);
-  write_summary_json(s, options.dir / "summary.json");
+  write_summary_json(s, options.dir / "summary.json",
+                     rotor::models_json(p.baseline.aeroelastic ? &*p.baseline.aeroelastic : nullptr, p.baseline.aero_defaults,
+                                        p.baseline.rotor_file));
   if (options.pictures && s.samples > 0) write_pictures(s, p.baseline, study, options.dir);
   return s;
 }

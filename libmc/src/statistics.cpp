@@ -77,7 +77,32 @@ std::vector<double> running_sd(const std::vector<double>& x) {
   return out;
 }
 
-void write_summary_json(const Summary& s, const std::filesystem::path& file) {
+std::string output_unit(const std::string& name) {
+  const std::size_t slash = name.rfind('/');
+  const std::string last = slash == std::string::npos ? name : name.substr(slash + 1);
+  const auto ends = [&](const std::string& suffix) {
+    return name.size() >= suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  // 6x6 blocks in VABS order: 1-3 forces / translations, 4-6 moments / rotations.
+  if (last.size() == 3 && (last[0] == 'K' || last[0] == 'M') && last[1] >= '1' && last[1] <= '6' && last[2] >= '1' &&
+      last[2] <= '6') {
+    const int rot = (last[1] >= '4') + (last[2] >= '4');
+    if (last[0] == 'K') return rot == 0 ? "N" : rot == 1 ? "N m" : "N m^2";
+    return rot == 0 ? "kg/m" : rot == 1 ? "kg" : "kg m";
+  }
+  if (name.find("per_rev") != std::string::npos || ends("/T") || ends("/Q") || last == "CT" || last == "CP" || last == "CQ" ||
+      last == "figure_of_merit")
+    return "-";
+  if (name.find("frequency_hz") != std::string::npos) return "Hz";
+  if (ends("_deg")) return "deg";
+  if (ends("_m") || ends("_x2") || ends("_x3")) return "m";
+  if (ends("_W")) return "W";
+  if (ends("_N")) return "N";
+  if (ends("_Nm")) return "N m";
+  return "";
+}
+
+void write_summary_json(const Summary& s, const std::filesystem::path& file, const std::string& models_json) {
   using J = nlohmann::ordered_json;
   auto num = [](double v) { return std::isfinite(v) ? J(v) : J(nullptr); };
   J j;
@@ -98,7 +123,11 @@ void write_summary_json(const Summary& s, const std::filesystem::path& file) {
     if (o.n != s.samples) e["n"] = o.n;
     outs[o.name] = std::move(e);
   }
+  J units = J::object();
+  for (const OutputStats& o : s.outputs) units[o.name] = output_unit(o.name);
   j["outputs"] = std::move(outs);
+  j["units"] = std::move(units);
+  j["models"] = J::parse(models_json);
   std::ofstream f(file);
   if (!f) throw InputError(file.string(), "", "cannot write the summary");
   f << j.dump(2) << '\n';

@@ -309,11 +309,20 @@ void read_aero_blocks(const YAML::Node& doc, const StrictYaml& y, const fs::path
     in.air.speed_of_sound = rd.number_or(a, "speed_of_sound", "air", in.air.speed_of_sound);
     if (!(in.air.density > 0)) rd.fail("air.density", "must be positive");
     if (!(in.air.speed_of_sound > 0)) rd.fail("air.speed_of_sound", "must be positive");
+    out.aero_defaults.density = !a["density"];
+    out.aero_defaults.speed_of_sound = !a["speed_of_sound"];
   } else {
+    out.aero_defaults.density = out.aero_defaults.speed_of_sound = true;
     rd.warn("air: not given: ISA sea level is used (density 1.225 kg/m^3, speed of sound 340.3 m/s)");
   }
   if (doc["inflow"]) in.inflow = rd.inflow(doc["inflow"]);
   else rd.warn("inflow: not given: uniform momentum inflow is used");
+  out.aero_defaults.inflow = !doc["inflow"];
+  const YAML::Node ab = doc["aero"];
+  out.aero_defaults.tip_loss = !ab["tip_loss"];
+  out.aero_defaults.compressibility = !ab["compressibility"];
+  out.aero_defaults.unsteady = !ab["unsteady"];
+  out.aero_defaults.gravity = !doc["gravity"];
   if (doc["hover"]) out.hover = rd.hover(doc["hover"]);
   if (doc["flight"]) out.flight = rd.flight(doc["flight"]);
   if (const YAML::Node r = doc["rotation"]) {

@@ -8,6 +8,7 @@
 
 #include "cbm/rotor/blade_dyn.hpp"
 #include "cbm/rotor/blade_outputs.hpp"
+#include "cbm/rotor/input_checks.hpp"
 #include "cbm/dyn/modes_io.hpp"
 #include "cbm/rotor/rotor_io.hpp"
 #include "cbm/error.hpp"
@@ -24,10 +25,13 @@ std::string modes_item(const dyn::RotorModel& rotor, const RotorModesOptions& o)
 
 }  // namespace
 
-RotorAnalysis read_rotor(const std::filesystem::path& rotor_file, int jobs) {
+RotorAnalysis read_rotor(const std::filesystem::path& rotor_file, int jobs,
+                         const std::function<void(std::size_t, std::size_t, double)>& on_station) {
+  check_jobs(jobs, "jobs");
   RotorAnalysis a;
   BladeAnalysisOptions o;
   o.jobs = jobs;
+  o.on_station = on_station;
   static_cast<RotorFile&>(a) = read_rotor_file(rotor_file, sonata_station_source(o, &a.sections));
   a.file = rotor_file;
   // The blade file's warnings first, as the rotor reader met them.
@@ -43,11 +47,17 @@ const dyn::AeroelasticInputs& aeroelastic_inputs(const RotorAnalysis& r, const s
 }
 
 dyn::HoverResult analyse_hover(const RotorAnalysis& r, const dyn::HoverSpec& spec, const dyn::AeroelasticOptions& o) {
-  return dyn::analyse_hover(r.rotor, aeroelastic_inputs(r, "hover"), spec, o);
+  const dyn::AeroelasticInputs& in = aeroelastic_inputs(r, "hover");
+  check_hover_spec(spec, r.file.string());
+  check_aeroelastic_options(o, r.rotor, r.file.string());
+  return dyn::analyse_hover(r.rotor, in, spec, o);
 }
 
 dyn::FlightResult analyse_flight(const RotorAnalysis& r, const dyn::FlightSpec& spec, const dyn::AeroelasticOptions& o) {
-  return dyn::analyse_flight(r.rotor, aeroelastic_inputs(r, "flight"), spec, o);
+  const dyn::AeroelasticInputs& in = aeroelastic_inputs(r, "flight");
+  check_flight_spec(spec, r.file.string());
+  check_aeroelastic_options(o, r.rotor, r.file.string());
+  return dyn::analyse_flight(r.rotor, in, spec, o);
 }
 
 std::vector<std::string> check_mode_count(const dyn::BeamSystem& sys, int modes, const std::string& what) {
@@ -63,10 +73,11 @@ std::vector<std::string> check_mode_count(const dyn::BeamSystem& sys, int modes,
   return {};
 }
 
-ModesAnalysis analyse_modes(const dyn::RotorModel& rotor, double rpm, const RotorModesOptions& o) {
+ModesAnalysis analyse_modes(const dyn::RotorModel& rotor, std::optional<double> rpm, const RotorModesOptions& o) {
   const auto t0 = Clock::now();
+  if (rpm) check_rpm(*rpm, o.rpm_item);
   ModesAnalysis out;
-  out.rpm = rpm >= 0 ? rpm : rotor.nominal_rpm;
+  out.rpm = rpm ? *rpm : rotor.nominal_rpm;
   out.system = dyn::build_beam_system(rotor.blade, {o.elements});
   dyn::EigenOptions eo;
   eo.modes = o.modes > 0 ? o.modes : rotor.fanplot.modes;
@@ -74,6 +85,7 @@ ModesAnalysis analyse_modes(const dyn::RotorModel& rotor, double rpm, const Roto
   eo.steady = o.steady;
   eo.problem = o.problem;
   out.modes = dyn::solve_modes(out.system, out.rpm * 2 * std::numbers::pi / 60.0, eo);
+  check_modes_result(out.modes, rotor, out.rpm, rotor.name);
   out.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return out;
 }
@@ -91,6 +103,7 @@ FanPlotAnalysis analyse_fanplot(const dyn::RotorModel& rotor, const std::vector<
   const auto t0 = Clock::now();
   dyn::FanPlotOptions fo;
   fo.speeds_rpm = speeds_rpm.empty() ? dyn::sweep_speeds_rpm(rotor) : speeds_rpm;
+  for (double s : fo.speeds_rpm) check_rpm(s, "fanplot speeds");
   fo.modes = o.modes > 0 ? o.modes : rotor.fanplot.modes;
   fo.problem = o.problem;
   fo.mesh.elements = o.elements;

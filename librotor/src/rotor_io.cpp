@@ -10,6 +10,7 @@
 
 #include "cbm/rotor/beam_properties.hpp"
 #include "cbm/rotor/beamdyn_io.hpp"
+#include "cbm/rotor/input_checks.hpp"
 #include "cbm/error.hpp"
 #include "rotor_blocks.hpp"
 #include "cbm/core/strict_yaml.hpp"
@@ -23,6 +24,10 @@ namespace {
 namespace fs = std::filesystem;
 
 
+
+// More blades than any rotor, propeller or fan stage this toolkit models; beyond it the periodic
+// solution's 2N + 2 harmonics exhaust memory before any message could be given.
+constexpr int kMaxBlades = 64;
 
 constexpr const char* kJointKeys[] = {"flap_hinge", "lag_hinge", "flap_spring", "lag_spring", "pitch_link_stiffness",
                                       "lag_damper"};
@@ -192,7 +197,13 @@ struct Reader {
   }
 
   void root(const YAML::Node& n, BladeModel& b) const {
-    if (!n) return;  // clamped
+    // A hingeless blade is a real rotor, but an articulated one left without its hinges would be
+    // answered as a clamped one (first flap 1.1/rev instead of 1.03/rev): the default is said.
+    if (!n) {
+      y.warn("root: missing; the blade is taken as clamped at hub_radius (root: {type: clamped}); give "
+             "root.type: articulated with its hinges for an articulated rotor");
+      return;
+    }
     if (!n.IsMap() || !n["type"] || !n["type"].IsScalar()) y.fail("root.type", "missing (clamped or articulated)");
     const std::string type = n["type"].Scalar();
     if (type == "clamped") {
@@ -277,7 +288,10 @@ RotorFile read_rotor_file(const fs::path& file, const SonataStationSource& sonat
 
     const Reader rd{y, file.parent_path()};
     r.name = doc["name"] ? y.text(doc["name"], "name") : file.stem().string();
-    if (doc["blades"]) r.blades = y.integer(doc["blades"], "blades", 1, 1000);
+    // The blade count scales thrust, solidity and the N/rev hub loads: a missing count is said. The
+    // upper limit is a resource limit: the periodic solution carries 2N + 2 harmonics of every blade.
+    if (doc["blades"]) r.blades = y.integer(doc["blades"], "blades", 1, kMaxBlades);
+    else y.warn(fmt::format("blades: missing; taken as {} (hover, flight and hub loads scale with the blade count)", r.blades));
     BladeModel& b = r.blade;
     b.name = r.name;
     b.radius = y.required(doc, "radius", "");
@@ -295,6 +309,7 @@ RotorFile read_rotor_file(const fs::path& file, const SonataStationSource& sonat
     for (const auto& reader : detail::rotor_block_readers())
       if (reader.read) reader.read(doc, y, out);
     validate(b, file.string());
+    check_blade_scales(r, file.string(), r.warnings);
     return out;
   } catch (const YAML::Exception& e) {
     y.fail(fmt::format("line {}", e.mark.line + 1), e.msg);

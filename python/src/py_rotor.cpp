@@ -5,6 +5,8 @@
 #include <fmt/format.h>
 #include <pybind11/stl.h>
 
+#include "cbm/rotor/aero_outputs.hpp"
+#include "cbm/rotor/input_checks.hpp"
 #include "py_common.hpp"
 
 namespace cbm::python {
@@ -90,10 +92,11 @@ void bind_rotor(py::module_& m) {
   m.def(
       "analyse_blade",
       [](const std::string& path, int jobs) {
+        check_jobs(jobs, "jobs");
         AnalysedBlade b;
         {
           py::gil_scoped_release release;
-          b = analyse_blade(path, std::max(1, jobs));
+          b = analyse_blade(path, jobs);
         }
         std::vector<Station> out;
         for (AnalysedStation& s : b.stations) {
@@ -145,7 +148,7 @@ void bind_rotor(py::module_& m) {
             std::vector<std::string> warnings;
             {
               py::gil_scoped_release release;
-              const ModesAnalysis a = analyse_modes(model(r), rpm.value_or(-1.0), modes_options(r, modes, elements));
+              const ModesAnalysis a = analyse_modes(model(r), rpm, modes_options(r, modes, elements));
               warnings = a.warnings;
               text = dyn::modes_json(a.modes);
             }
@@ -195,7 +198,7 @@ void bind_rotor(py::module_& m) {
             std::string text;
             {
               py::gil_scoped_release release;
-              text = dyn::hover_json(analyse_hover(*r.analysis, spec));
+              text = hover_document(*r.analysis, analyse_hover(*r.analysis, spec));
             }
             return json_to_python(text);
           },
@@ -215,7 +218,7 @@ void bind_rotor(py::module_& m) {
             std::string text;
             {
               py::gil_scoped_release release;
-              text = dyn::flight_json(analyse_flight(*r.analysis, spec));
+              text = flight_document(*r.analysis, analyse_flight(*r.analysis, spec));
             }
             return json_to_python(text);
           },
@@ -228,11 +231,12 @@ void bind_rotor(py::module_& m) {
   m.def(
       "read_rotor",
       [](const std::string& path, int jobs) {
+        check_jobs(jobs, "jobs");
         Rotor r;
         r.path = path;
         {
           py::gil_scoped_release release;
-          r.analysis = std::make_shared<const RotorAnalysis>(read_rotor(path, std::max(1, jobs)));
+          r.analysis = std::make_shared<const RotorAnalysis>(read_rotor(path, jobs));
         }
         return r;
       },

@@ -73,7 +73,13 @@ Mesh make_mesh(const Array& nodes, const IntArray& elements, const IntArray& mat
     int k = 0;
     for (py::ssize_t c = 0; c < elements.shape(1); ++c) {
       const long long n = ev(e, c);
-      if (n < 0) continue;
+      // -1 fills the unused trailing columns of smaller elements; any other negative index, or a -1
+      // before a node, is a mistake (taken as padding it would silently drop a corner).
+      if (n == -1) continue;
+      if (n < 0)
+        throw InputError(src, item, fmt::format("node index {} is negative (only -1 fills unused columns)", n));
+      if (c > 0 && ev(e, c - 1) == -1)
+        throw InputError(src, item, fmt::format("column {} follows a -1: -1 fills only the trailing unused columns", c));
       if (n >= nodes.shape(0)) throw InputError(src, item, fmt::format("node {} does not exist ({} nodes)", n, nodes.shape(0)));
       if (k < 9) el.nodes[static_cast<std::size_t>(k)] = static_cast<int>(n);
       ++k;
@@ -287,6 +293,9 @@ void bind_section(py::module_& m) {
           "mesh",
           [](const SectionSpec& spec, std::optional<int> resolution, const std::string& order) {
             MeshOptions mo;
+            // 0 is the mesher's "the file's": a 0 given here must not mean that silently.
+            if (resolution && *resolution < 1)
+              throw InputError("Section.mesh", "resolution", fmt::format("{}: at least 1 element edge (None: the layup's)", *resolution));
             mo.mesh_resolution = resolution.value_or(0);
             if (order == "quadratic") mo.order = MeshOrder::Quadratic;
             else if (order != "linear") throw InputError(spec.source, "order", "'" + order + "': expected linear or quadratic");

@@ -15,3 +15,9 @@ set_tests_properties(cli.vibration PROPERTIES TIMEOUT 300)
 # Pitching airfoil (issue 17): cbm airfoil, its models, outputs and bad input.
 add_test(NAME cli.airfoil COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_airfoil.sh $<TARGET_FILE:cbm> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.airfoil PROPERTIES TIMEOUT 120)
+# Hostile inputs (issue 20): a table of inputs, the exit each must give and the words of its message.
+add_test(NAME cli.hostile_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile_inputs.sh $<TARGET_FILE:cbm> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.hostile_inputs PROPERTIES TIMEOUT 300)
+# Outputs that say what they are (issue 20): units, models used, airloads, CSV files, progress lines.
+add_test(NAME cli.outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_outputs.sh $<TARGET_FILE:cbm> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.outputs PROPERTIES TIMEOUT 300)

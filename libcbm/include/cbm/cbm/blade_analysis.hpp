@@ -2,6 +2,7 @@
 // Every station of a SONATA or windIO blade file meshed (libcbm) and solved (libbeam), stations in parallel:
 // what `cbm blade` writes and what a rotor file's `blade: {sonata: ...}` hands to libdyn
 // (cbm/cbm/blade_dyn.hpp).
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,9 @@ struct BladeAnalysisOptions {
   /// r/R of the stations to analyse when the blade is read from a file (BladeReadOptions::stations,
   /// FORMATS.md section 5 `--stations`); empty: the file's own.
   std::vector<double> stations = {};
+  /// Called after each station is solved (from the worker thread, one call at a time) with the
+  /// stations done, their total and the r/R just done: the CLI's progress line. Empty: quiet.
+  std::function<void(std::size_t done, std::size_t total, double r)> on_station = {};
 };
 
 /// Meshes and solves every station of a blade already read. If stations fail, the first failing one

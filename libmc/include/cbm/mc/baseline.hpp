@@ -51,6 +51,7 @@ struct Baseline {
   std::optional<dyn::AeroelasticInputs> aeroelastic;
   std::optional<dyn::HoverSpec> hover;
   std::optional<dyn::FlightSpec> flight;
+  rotor::AeroDefaultsUsed aero_defaults;   // what the rotor file left to defaults (summary.json's models)
   std::size_t first_section = 0;           // index in rotor.blade.stations of stations[0]
   std::vector<BaselineStation> stations;   // increasing r
   std::vector<MaterialConstants> materials;  // the blade file's, index = SectionSpec material index

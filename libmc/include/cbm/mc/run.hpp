@@ -18,6 +18,10 @@ struct RunOptions {
   int jobs = 1;                  // worker threads (per rank under MPI)
   bool resume = false;           // continue DIR/samples.sqlite
   bool progress = false;         // progress line (samples done, rate, ETA) on stderr
+  /// How the progress line is drawn: rewritten in place (\r, every 0.25 s) on a terminal; else one
+  /// flushed line every progress_interval_s, so that a pipe or a log file sees it while it runs.
+  bool progress_in_place = false;
+  double progress_interval_s = 10.0;  // [s]
   bool pictures = true;          // SVG pictures beside summary.json
   std::ostream* log = nullptr;   // warnings and a few lines of report; null: quiet
   int stop_after = -1;           // tests: stop (as if interrupted) after this many new samples

@@ -34,7 +34,14 @@ Summary summarise(const std::vector<StoredSample>& rows);
 /// {"samples": n, "outputs": {"<name>": {"mean", "sd", "cov", "p05", "p50", "p95"}}} (FORMATS.md
 /// section 8), plus "failed" and "failed_ids" when samples failed and "n" on outputs that fewer
 /// samples have (a mode label that not every sample has).
-void write_summary_json(const Summary& s, const std::filesystem::path& file);
+/// Beside them `units` (the unit of every output name, output_unit) and `models` (models_json: the
+/// baseline rotor's inflow, air and airfoil sources, defaults marked; "{}" when not given).
+void write_summary_json(const Summary& s, const std::filesystem::path& file, const std::string& models_json = "{}");
+
+/// The unit of a study output from its name (FORMATS.md section 8): K<ij> and M<ij> by the 6x6 block
+/// (N, N m, N m^2; kg/m, kg, kg m), the suffixes _m, _deg, _hz, _W, and "-" for ratios (per_rev,
+/// Fz/T, CT, figure_of_merit); "" when the name says nothing.
+std::string output_unit(const std::string& name);
 
 /// SD of the first k samples for k = 2..n (SD convergence), the n - 1 denominator.
 std::vector<double> running_sd(const std::vector<double>& values);

@@ -3,6 +3,8 @@
 // `cbm flight` run them: the rotor read with every blade source (SONATA blades meshed and solved
 // here), the mode-count checks, and the analyses with their outputs.
 #include <filesystem>
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,14 +27,16 @@ struct RotorAnalysis : RotorFile {
   AnalysedBlade sections;  // the SONATA blade's stations when the rotor file has one (else empty)
   std::filesystem::path file;  // the rotor file read
 };
-RotorAnalysis read_rotor(const std::filesystem::path& rotor_file, int jobs = default_jobs());
+/// `on_station` (BladeAnalysisOptions::on_station) reports each SONATA section solved.
+RotorAnalysis read_rotor(const std::filesystem::path& rotor_file, int jobs = default_jobs(),
+                         const std::function<void(std::size_t, std::size_t, double)>& on_station = {});
 
 /// The rotor file's aerodynamics; InputError naming the file when it has no aero block (`what`:
 /// the analysis that needs it, for the message).
 const dyn::AeroelasticInputs& aeroelastic_inputs(const RotorAnalysis& rotor, const std::string& what);
 
 /// Hover and forward flight of a rotor file's rotor (dyn::analyse_hover, dyn::analyse_flight with the
-/// file's aerodynamics).
+/// file's aerodynamics), after the checks of input_checks.hpp on the condition and the options.
 dyn::HoverResult analyse_hover(const RotorAnalysis& rotor, const dyn::HoverSpec& spec,
                                const dyn::AeroelasticOptions& options = {});
 dyn::FlightResult analyse_flight(const RotorAnalysis& rotor, const dyn::FlightSpec& spec,
@@ -47,6 +51,7 @@ struct RotorModesOptions {
   /// What asked for the modes, for messages ("--modes"); empty: "<rotor file>: fanplot.modes" or
   /// "modes" as the count came from the file or the caller.
   std::string modes_item;
+  std::string rpm_item = "rpm";  // what gave the rotor speed, for messages ("--rpm")
 };
 
 /// Refuses more modes than the beam model can resolve (InputError naming `what`) and returns a
@@ -60,8 +65,11 @@ struct ModesAnalysis {
   std::vector<std::string> warnings;  // poorly resolved modes
   double seconds = 0.0;               // beam model and eigen solution [s]
 };
-/// Modes at `rpm` [rev/min] (negative: the rotor file's nominal speed).
-ModesAnalysis analyse_modes(const dyn::RotorModel& rotor, double rpm = -1.0, const RotorModesOptions& options = {});
+/// Modes at `rpm` [rev/min] (none: the rotor file's nominal speed). A given speed must be finite and
+/// >= 0 (InputError naming options.rpm_item); modes at 0 Hz where the blade has no rigid motion are a
+/// NumericalError (check_modes_result).
+ModesAnalysis analyse_modes(const dyn::RotorModel& rotor, std::optional<double> rpm = std::nullopt,
+                            const RotorModesOptions& options = {});
 /// modes.json, modes.csv, mode_shapes.csv and mode_shapes.svg in `dir` (created if needed).
 void write_modes_outputs(const dyn::RotorModel& rotor, const ModesAnalysis& modes, const std::filesystem::path& dir);
 

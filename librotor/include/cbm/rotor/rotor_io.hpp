@@ -53,9 +53,19 @@ using SonataStationSource = std::function<SonataBlade(const std::filesystem::pat
 /// What a rotor file describes (FORMATS.md sections 6 and 7): the structure, speed and fan-plot sweep
 /// for the dynamics, and, when the file has the aeroelastic blocks, the rotor's aerodynamics and its
 /// hover and flight conditions.
+/// Which aerodynamic choices the rotor file left to their defaults: hover.json, flight.json and
+/// summary.json record them beside the values used (the defaults change the answer).
+struct AeroDefaultsUsed {
+  bool density = false, speed_of_sound = false;  // air: ISA sea level
+  bool inflow = false;                           // inflow: uniform momentum
+  bool tip_loss = false, compressibility = false, unsteady = false;  // aero.*: none, true, quasi_steady
+  bool gravity = false;                          // gravity: none
+};
+
 struct RotorFile {
   dyn::RotorModel rotor;
   std::optional<dyn::AeroelasticInputs> aeroelastic;  // blocks aero, air, inflow, rotation
+  AeroDefaultsUsed aero_defaults;                     // with aeroelastic
   std::optional<dyn::HoverSpec> hover;
   std::optional<dyn::FlightSpec> flight;
 };
