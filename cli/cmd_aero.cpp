@@ -129,9 +129,12 @@ void add_flight(CLI::App& app) {
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("flight", "Aeroelastic forward flight: trim, periodic response, blade and hub loads (FORMATS.md section 7)");
   add_aero_options(*cmd, *opt, "flight.json, flight_*.svg");
-  cmd->add_option("--mu", opt->mu, "advance ratio (overrides the rotor file's flight block)")->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--shaft", opt->shaft, "shaft angle alpha_s [deg], positive nose up (overrides)");
-  cmd->add_option("--ct", opt->ct, "thrust coefficient target of a wind_tunnel or moments trim (overrides)");
+  cmd->add_option("--mu", opt->mu, "advance ratio (overrides the rotor file's flight block)")
+      ->check(finite_number())
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--shaft", opt->shaft, "shaft angle alpha_s [deg], positive nose up (overrides)")->check(finite_number());
+  cmd->add_option("--ct", opt->ct, "thrust coefficient target of a wind_tunnel or moments trim (overrides)")
+      ->check(finite_number());
   cmd->add_option("--method", opt->method, "periodic solution: harmonic_balance (default) or time_marching (the check; trim none)")
       ->check(CLI::IsMember({"harmonic_balance", "time_marching"}));
   cmd->add_flag("--strength", opt->strength,

@@ -21,17 +21,19 @@ namespace cbm::cli {
 
 void add_modes(CLI::App& app) {
   struct Options : RotorOptions {
-    std::optional<double> rpm;  // none: the rotor file's nominal speed
+    double rpm_value = 0.0;
+    CLI::Option* rpm_option = nullptr;  // not given: the rotor file's nominal speed
+    std::optional<double> rpm() const { return rpm_option && *rpm_option ? std::optional(rpm_value) : std::nullopt; }
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("modes", "Natural frequencies and mode shapes at the nominal (or a given) rotor speed");
   add_rotor_options(*cmd, *opt, "modes.json, modes.csv, mode_shapes.csv, mode_shapes.svg",
                     "number of modes, at least 1 (default: the rotor file's fanplot.modes)");
-  cmd->add_option("--rpm", opt->rpm, "rotor speed [rev/min] (default: the rotor file's speed.rpm)")
-;  // checked by analyse_modes (finite, >= 0), as for Rotor.modes(rpm=)
+  opt->rpm_option = cmd->add_option("--rpm", opt->rpm_value, "rotor speed [rev/min] (default: the rotor file's speed.rpm)");
+  // --rpm is checked as Rotor.modes(rpm=) checks it (check_rpm: finite, >= 0).
   cmd->callback([opt] {
     const auto t0 = std::chrono::steady_clock::now();
-    if (opt->rpm) check_rpm(*opt->rpm, "--rpm");  // before the rotor file's sections are solved
+    if (opt->rpm()) check_rpm(*opt->rpm(), "--rpm");  // before the rotor file's sections are solved
     const RotorAnalysis ra = read_rotor_with_sections(*opt);
     const dyn::RotorModel& rotor = ra.rotor;
     const auto t1 = std::chrono::steady_clock::now();
@@ -39,7 +41,7 @@ void add_modes(CLI::App& app) {
     RotorModesOptions mo = opt->modes_options();
     mo.rpm_item = "--rpm";
     opt->progress.line("modes: steady state and eigen solution");
-    const ModesAnalysis ma = analyse_modes(rotor, opt->rpm, mo);
+    const ModesAnalysis ma = analyse_modes(rotor, opt->rpm(), mo);
     print_warnings(ma.warnings);
     const dyn::Modes& modes = ma.modes;
     write_modes_outputs(rotor, ma, dir);

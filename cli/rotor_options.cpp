@@ -1,5 +1,6 @@
 #include "rotor_options.hpp"
 
+#include <cmath>
 #include <iostream>
 #include <system_error>
 
@@ -32,6 +33,21 @@ void make_parent_dir(const std::string& file, const std::string& option) {
   if (ec || !std::filesystem::is_directory(parent))
     throw InputError(file, option,
                      "cannot create the directory " + parent.string() + ": " + (ec ? ec.message() : std::string("not a directory")));
+}
+
+const CLI::Validator& finite_number() {
+  static const CLI::Validator v(
+      [](std::string& text) -> std::string {
+        try {
+          std::size_t used = 0;
+          const double x = std::stod(text, &used);
+          if (used == text.size() && std::isfinite(x)) return {};
+        } catch (const std::exception&) {
+        }
+        return "'" + text + "' is not a finite number";
+      },
+      "NUMBER");
+  return v;
 }
 
 void print_warnings(const std::vector<std::string>& warnings) {

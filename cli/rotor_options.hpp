@@ -15,6 +15,7 @@
 
 namespace CLI {
 class App;
+class Validator;
 }
 
 namespace cbm::cli {
@@ -27,6 +28,9 @@ void add_jobs_option(CLI::App& cmd, int& jobs);
 std::filesystem::path make_output_dir(const std::string& dir);
 /// Creates the directory an output file goes into, as make_output_dir.
 void make_parent_dir(const std::string& file, const std::string& option);
+/// A CLI11 check that the value is a finite number (nan and inf pass CLI11's Range checks, and a NaN
+/// would then read as "not given").
+const CLI::Validator& finite_number();
 /// "cbm: warning: ..." on stderr, one line each.
 void print_warnings(const std::vector<std::string>& warnings);
 

@@ -418,10 +418,16 @@ void write_values(std::string& out, const std::string& first, const std::vector<
 
 }  // namespace
 
+static void check_drag(const C81Table& t);  // below
+
 void validate(const C81Table& t) {
   check_coefficient(t.source, "cl", t.cl);
   check_coefficient(t.source, "cd", t.cd);
   check_coefficient(t.source, "cm", t.cm);
+  check_drag(t);
+}
+
+static void check_drag(const C81Table& t) {
   // Profile drag is dissipation: a negative cd (a sign slip, a column shifted) would feed power into
   // the rotor without a word. Zero is allowed (ideal-fluid test tables).
   const C81Coefficient& cd = t.cd;
@@ -454,6 +460,7 @@ C81Table read_c81(const std::filesystem::path& file) {
   C81Coefficient* coefficient[3] = {&t.cl, &t.cd, &t.cm};
   for (int k = 0; k < 3; ++k) r.read_coefficient(k, *coefficient[k]);
   r.finish();
+  check_drag(t);
   for (int k = 0; k < 3; ++k) coverage_warnings(src, kNames[k], *coefficient[k], t.warnings);
   return t;
 }

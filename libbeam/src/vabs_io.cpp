@@ -9,6 +9,7 @@
 #include <string_view>
 #include <type_traits>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -298,6 +299,8 @@ SectionMesh read_vabs(std::istream& in, const std::string& source) {
 }
 
 SectionMesh read_vabs(const std::string& path) {
+  // A directory opens as a stream on Linux and reads as an empty file.
+  if (std::error_code ec; std::filesystem::is_directory(path, ec)) throw InputError(path, "file", "is a directory, not a VABS input file");
   std::ifstream in(path);
   if (!in) throw InputError(path, "file", "cannot be opened");
   SectionMesh m = read_vabs(in, path);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <string_view>
@@ -156,12 +157,18 @@ BladeSpec parse_blade(const std::string& text, const std::string& source, const 
   if (!root.IsMap()) throw InputError(source, "", "a blade file is a mapping");
   for (double r : options.stations)
     if (!(r >= 0.0 && r <= 1.0)) throw InputError(source, "--stations", "r/R = " + fmt_number(r) + " outside [0, 1]");
+  // Two stations at one r would be meshed twice and break the exports' increasing stations at the end.
+  for (std::size_t k = 0; k < options.stations.size(); ++k)
+    for (std::size_t j = 0; j < k; ++j)
+      if (std::abs(options.stations[k] - options.stations[j]) <= kStationMatch)
+        throw InputError(source, "--stations", "r/R = " + fmt_number(options.stations[k]) + " is given twice");
   // windIO describes the layup by layers on arc grids; SONATA by sections (FORMATS.md section 2).
   if (detail::is_windio_blade(root)) return detail::parse_windio_blade(root, source, options);
   return parse_sonata_blade(root, source, options);
 }
 
 BladeSpec read_blade(const std::string& path, const BladeReadOptions& options) {
+  if (std::error_code ec; std::filesystem::is_directory(path, ec)) throw InputError(path, "", "is a directory, not a blade file");
   std::ifstream f(path);
   if (!f) throw InputError(path, "", "cannot open blade file");
   std::stringstream ss;

@@ -28,7 +28,15 @@ std::filesystem::path make_output_dir(const std::filesystem::path& dir, const st
   return dir;
 }
 
+namespace {
+// A directory opens as a stream on Linux; read_layup would then report an empty document.
+void check_not_directory(const std::string& path) {
+  if (std::error_code ec; std::filesystem::is_directory(path, ec)) throw InputError(path, "", "is a directory, not a layup file");
+}
+}  // namespace
+
 SectionProperties analyse_section(const std::string& layup_path) {
+  check_not_directory(layup_path);
   const SectionSpec spec = read_layup(layup_path);
   const SectionModel model = build_section(spec);
   SectionProperties p = analyse(model.mesh, layup_path);
@@ -52,6 +60,7 @@ SectionAnalysis analyse_section(SectionSpec spec, const MeshOptions& options) {
 }
 
 SectionAnalysis analyse_section(const std::string& layup_path, const MeshOptions& options) {
+  check_not_directory(layup_path);
   return analyse_section(read_layup(layup_path), options);
 }
 

@@ -323,6 +323,7 @@ void bind_section(py::module_& m) {
           return parse_layup(python_to_json(what), "layup dict", std::filesystem::current_path().string());
         }
         const std::string path = py::str(what);
+        if (std::error_code ec; std::filesystem::is_directory(path, ec)) throw InputError(path, "", "is a directory, not a layup file");
         return read_layup(path);
       },
       py::arg("path_or_dict"),

@@ -55,7 +55,7 @@ def test_missing_root_and_blades_are_said(tmp_path):
 def test_scaled_stiffness_and_blade_count_give_the_cli_message(tmp_path):
     def stiff(d):
         for s in d["blade"]["stations"]:
-            s["stiffness"] = [[v * 1e42 for v in row] for row in s["stiffness"]]
+            s["stiffness"] = [[float(v) * 1e42 for v in row] for row in s["stiffness"]]
     for name, edit, words in [("stiff.yaml", stiff, "wrong units"),
                               ("blades.yaml", lambda d: d.update(blades=1000), r"blades: 1000 is outside \[1, 64\]")]:
         p = edited_rotor(tmp_path, name, edit)

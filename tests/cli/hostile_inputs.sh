@@ -29,7 +29,7 @@ edit_yaml "$rotor" "$tmp/no_blades.yaml" "del d['blades']"
 edit_yaml "$rotor" "$tmp/blades_1000.yaml" "d['blades'] = 1000"
 edit_yaml "$rotor" "$tmp/stiff_1e42.yaml" "
 for s in d['blade']['stations']:
-    s['stiffness'] = [[v * 1e42 for v in row] for row in s['stiffness']]"
+    s['stiffness'] = [[float(v) * 1e42 for v in row] for row in s['stiffness']]"
 edit_yaml "$src/examples/rotors/model_rotor_wind_tunnel.yaml" "$tmp/blades_40.yaml" "d['blades'] = 40"
 blade=$src/layups/uh60a_blade.yaml
 edit_yaml "$blade" "$tmp/two_at_one.yaml" "
@@ -76,9 +76,12 @@ directory as rotor         | x | a_directory: is a directory, not a file | modes
 directory as layup         | x | a_directory: .*directory | section $tmp/a_directory -o $tmp/o
 directory as blade         | x | a_directory: .*directory | blade $tmp/a_directory -o $tmp/o
 directory as VABS input    | x | a_directory: .*directory | solve $tmp/a_directory
-C81 with cd -1             | x | cd_negative.c81: cd table: cd = -1 at alpha 0 deg, Mach 0: .*must not be negative | airfoil $tmp/cd_negative.c81 -o $tmp/o --mach 0.3 --alpha 0:2 --k 0.05 --cycles 1
+C81 with cd -1             | x | cd_negative.c81: cd table: cd = -1 at alpha 0 deg, Mach 0: .*must not be negative | airfoil $tmp/cd_negative.c81 -o $tmp/o --mach 0.3 --alpha 0:2 --k 0.05 --unsteady quasi_steady
 flight mu 1.5 in the file  | x | wt_mu15.yaml: flight.mu: advance ratio outside \[0, 1\] | flight $tmp/wt_mu15.yaml -o $tmp/o
 flight --mu 1.5            | x | --mu.*1.5 | flight $tmp/wt.yaml -o $tmp/o --mu 1.5
+flight --mu nan            | x | --mu.*'nan' is not a finite number | flight $tmp/wt.yaml -o $tmp/o --mu nan
+flight --shaft inf         | x | --shaft.*'inf' is not a finite number | flight $tmp/wt.yaml -o $tmp/o --shaft inf
+duplicate --stations       | x | --stations: r/R = 0.25 is given twice | blade $blade -o $tmp/o --stations 0.25,0.25
 jobs 0                     | x | --jobs.*0 | blade $blade -o $tmp/o --jobs 0
 40 blades, 2N+2 harmonics  | x | blades: 40 blades need 82 harmonics .* more than the 60 | flight $tmp/blades_40.yaml -o $tmp/o
 ROWS
