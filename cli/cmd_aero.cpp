@@ -84,6 +84,7 @@ void add_hover(CLI::App& app) {
   cmd->add_option("--ct", opt->ct, "thrust coefficient target(s), collective trimmed (overrides the rotor file)");
   cmd->callback([opt] {
     const auto t0 = std::chrono::steady_clock::now();
+    const Progress::Run progress_run = opt->progress.start();
     const RotorAnalysis ra = read_rotor_with_sections(*opt);
     const dyn::RotorModel& rotor = ra.rotor;
     const AnalysedBlade& sections = ra.sections;
@@ -97,7 +98,7 @@ void add_hover(CLI::App& app) {
     for (double c : spec.ct)
       if (!(c > 0)) throw InputError("", "--ct", "thrust coefficients must be positive");
     const auto t1 = std::chrono::steady_clock::now();
-    opt->progress.line(fmt::format("hover: solving {} points", spec.ct.empty() ? spec.collective_deg.size() : spec.ct.size()));
+    opt->progress.stage(fmt::format("hover: solving {} points", spec.ct.empty() ? spec.collective_deg.size() : spec.ct.size()));
     const dyn::HoverResult h = analyse_hover(ra, spec, analysis_options(*opt));
     const std::filesystem::path dir = output_dir(opt->outdir);
     write_hover_outputs(ra, h, dir);
@@ -142,6 +143,7 @@ void add_flight(CLI::App& app) {
                 "blade_strength.json, spanwise_strength.svg)");
   cmd->callback([opt] {
     const auto t0 = std::chrono::steady_clock::now();
+    const Progress::Run progress_run = opt->progress.start();
     const RotorAnalysis ra = read_rotor_with_sections(*opt);
     const dyn::RotorModel& rotor = ra.rotor;
     const AnalysedBlade& sections = ra.sections;
@@ -159,7 +161,7 @@ void add_flight(CLI::App& app) {
     dyn::AeroelasticOptions options = analysis_options(*opt);
     if (opt->strength) options.section_load_stations = flight_strength_stations(rotor, sections, opt->input);
     const auto t1 = std::chrono::steady_clock::now();
-    opt->progress.line("flight: trimming and solving the periodic response");
+    opt->progress.stage("flight: trimming and solving the periodic response");
     const dyn::FlightResult f = analyse_flight(ra, spec, options);
     const std::filesystem::path dir = output_dir(opt->outdir);
     write_flight_outputs(ra, f, dir);
@@ -187,7 +189,7 @@ void add_flight(CLI::App& app) {
               << ", flight_airloads.csv, flight_tip_response.svg, flight_section_loads.svg, flight_hub_loads.svg, flight_disk_alpha.svg, flight_disk_m2cn.svg\n";
     if (opt->strength && f.converged) {
       const auto t2 = std::chrono::steady_clock::now();
-      opt->progress.line("flight: ply strength over the revolution");
+      opt->progress.stage("flight: ply strength over the revolution");
       const BladeStrength bs = write_flight_strength(rotor, sections, f, dir, opt->jobs);
       print_warnings(bs.warnings);
       std::cout << flight_strength_summary(bs) << '\n';

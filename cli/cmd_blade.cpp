@@ -112,6 +112,7 @@ void add_blade(CLI::App& app) {
                   "CSV of section loads per station and load case: r F1 F2 F3 M1 M2 M3 [-, N, N m] (or r psi_deg F1 ...): "
                   "strength ratios at every station with loads");
   cmd->callback([opt, strength_loads] {
+    const Progress::Run progress_run = opt->progress.start();
     const std::vector<StationLoadCase> strength_rows =
         strength_loads->empty() ? std::vector<StationLoadCase>{} : read_station_load_cases(*strength_loads);
     BladeAnalysisOptions bo;
@@ -120,9 +121,9 @@ void add_blade(CLI::App& app) {
     bo.stations = parse_stations(opt->stations);
     check_jobs(opt->jobs, "--jobs");
     bo.on_station = opt->progress.sections();
-    opt->progress.line("reading " + opt->input);
+    opt->progress.stage("reading " + opt->input);
     const AnalysedBlade ab = analyse_blade(opt->input, bo);
-    opt->progress.line("writing the outputs");
+    opt->progress.stage("writing the outputs");
     print_warnings(ab.warnings);
     const std::filesystem::path dir = make_output_dir(opt->dir);
     const BladeOutputs written = write_blade_outputs(ab, dir);

@@ -53,12 +53,13 @@ void add_fanplot(CLI::App& app) {
                   "fractions of speed.rpm)");
   cmd->callback([opt] {
     const auto t0 = std::chrono::steady_clock::now();
+    const Progress::Run progress_run = opt->progress.start();
     const std::vector<double> speeds = opt->rpm.empty() ? std::vector<double>{} : parse_rpm(opt->rpm);
     const RotorAnalysis ra = read_rotor_with_sections(*opt);
     const dyn::RotorModel& rotor = ra.rotor;
     const auto t1 = std::chrono::steady_clock::now();
     const std::filesystem::path dir = make_output_dir(opt->outdir);
-    opt->progress.line("fanplot: modes over the rotor speeds");
+    opt->progress.stage("fanplot: modes over the rotor speeds");
     const FanPlotAnalysis fa = analyse_fanplot(rotor, speeds, opt->modes_options());
     print_warnings(fa.warnings);
     const dyn::FanPlot& fp = fa.fanplot;

@@ -56,8 +56,9 @@ void add_mc(CLI::App& app) {
                                mc::to_string(study.sampling), study.seed, study.parameters.size());
       for (auto k : study.stages) std::cout << ' ' << mc::to_string(k);
       std::cout << std::endl;
-      opt->progress.line("baseline: reading the rotor and meshing and solving its sections");
     }
+    const Progress::Run progress_run = opt->progress.start();
+    if (root && !opt->progress.quiet()) ro.on_stage = [p = opt->progress](const std::string& text) { p.stage(text); };
     ro.log = root ? &std::cerr : nullptr;
     const mc::RunReport r = mc::run_study(study, ro);
     if (!r.root) return;

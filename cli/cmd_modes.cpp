@@ -33,6 +33,7 @@ void add_modes(CLI::App& app) {
   // --rpm is checked as Rotor.modes(rpm=) checks it (check_rpm: finite, >= 0).
   cmd->callback([opt] {
     const auto t0 = std::chrono::steady_clock::now();
+    const Progress::Run progress_run = opt->progress.start();
     if (opt->rpm()) check_rpm(*opt->rpm(), "--rpm");  // before the rotor file's sections are solved
     const RotorAnalysis ra = read_rotor_with_sections(*opt);
     const dyn::RotorModel& rotor = ra.rotor;
@@ -40,7 +41,7 @@ void add_modes(CLI::App& app) {
     const std::filesystem::path dir = make_output_dir(opt->outdir);
     RotorModesOptions mo = opt->modes_options();
     mo.rpm_item = "--rpm";
-    opt->progress.line("modes: steady state and eigen solution");
+    opt->progress.stage("modes: steady state and eigen solution");
     const ModesAnalysis ma = analyse_modes(rotor, opt->rpm(), mo);
     print_warnings(ma.warnings);
     const dyn::Modes& modes = ma.modes;

@@ -80,7 +80,7 @@ RotorModesOptions RotorOptions::modes_options() const {
 
 RotorAnalysis read_rotor_with_sections(const RotorOptions& opt) {
   check_jobs(opt.jobs, "--jobs");
-  opt.progress.line("reading " + opt.input);
+  opt.progress.stage("reading " + opt.input);
   RotorAnalysis a = read_rotor(opt.input, opt.jobs, opt.progress.sections());
   print_warnings(a.rotor.warnings);
   return a;

@@ -59,6 +59,7 @@ namespace detail {
 
 Prepared prepare(const Study& study, const RunOptions& options, int jobs) {
   Prepared p;
+  if (options.on_stage) options.on_stage("baseline: reading the rotor, meshing and solving its sections");
   p.baseline = load_baseline(study, jobs);
   if (options.log)
     for (const auto& w : p.baseline.warnings) *options.log << "cbm: warning: " << w << '\n';
@@ -66,6 +67,7 @@ Prepared prepare(const Study& study, const RunOptions& options, int jobs) {
   p.stages = make_stages(study, p.baseline);
   p.study_json = canonical_study_json(study);
   p.hash = study_hash(study, p.baseline);
+  if (options.on_stage) options.on_stage("");
   return p;
 }
 
@@ -82,7 +84,9 @@ void Recorder::record(const StoredSample& s, const SampleResult* timing) {
   const auto now = std::chrono::steady_clock::now();
   const auto interval = options_.progress_in_place ? std::chrono::duration<double>(0.25)
                                                    : std::chrono::duration<double>(options_.progress_interval_s);
-  if (computed_ < static_cast<int>(todo_) && printed_ && now - last_ < interval) return;
+  // Off a terminal the first line also waits an interval: a short run leaves stderr to its warnings.
+  const auto since = printed_ || !options_.progress_in_place ? now - (printed_ ? last_ : t0_) : interval;
+  if (since < interval && !(printed_ && computed_ == static_cast<int>(todo_))) return;
   last_ = now;
   const double el = std::chrono::duration<double>(now - t0_).count();
   const double rate = el > 0 ? computed_ / el : 0.0;

@@ -200,7 +200,7 @@ struct Reader {
     // A hingeless blade is a real rotor, but an articulated one left without its hinges would be
     // answered as a clamped one (first flap 1.1/rev instead of 1.03/rev): the default is said.
     if (!n) {
-      y.warn("root: missing; the blade is taken as clamped at hub_radius (root: {type: clamped}); give "
+      y.warn("root: missing; the blade is taken as clamped at its root (root: {type: clamped}); give "
              "root.type: articulated with its hinges for an articulated rotor");
       return;
     }

@@ -28,4 +28,5 @@ gtest_discover_tests(test_cbm DISCOVERY_TIMEOUT 60)
 if(TARGET cbm)
   add_test(NAME cli.section COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_section.sh $<TARGET_FILE:cbm> ${CMAKE_SOURCE_DIR})
   set_tests_properties(cli.section PROPERTIES TIMEOUT 180)
+  set_property(TEST cli.section APPEND PROPERTY ENVIRONMENT "CBM_PROGRESS_AFTER_S=1e9")  # stderr: warnings and errors only
 endif()

@@ -21,3 +21,7 @@ set_tests_properties(cli.hostile_inputs PROPERTIES TIMEOUT 300)
 # Outputs that say what they are (issue 20): units, models used, airloads, CSV files, progress lines.
 add_test(NAME cli.outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_outputs.sh $<TARGET_FILE:cbm> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.outputs PROPERTIES TIMEOUT 300)
+# The scripts check that stderr holds exactly the warnings and the error of a run; progress lines of a
+# run slowed down (sanitizers, a loaded machine) must not join them. cli.outputs sets its own value.
+set_property(TEST cli.solve cli.grammar cli.strength cli.aero cli.vibration cli.airfoil cli.hostile_inputs cli.outputs
+             APPEND PROPERTY ENVIRONMENT "CBM_PROGRESS_AFTER_S=1e9")

@@ -297,7 +297,7 @@ TEST(BeamDyn, ListDirectedValuesAsFortranReadsThem) {
 // flap and in lag, through a rotor file (the frame conversion decides which EI is which).
 TEST(BeamDyn, UniformBladeFileGivesTheCantileverFrequencies) {
   const fs::path p = temp_dir() / "bd_rotor.yaml";
-  std::ofstream(p) << "radius: 10.0\nblade: {beamdyn: " << (kData / "uniform_blade_v5.inp").string()
+  std::ofstream(p) << "blades: 1\nradius: 10.0\nblade: {beamdyn: " << (kData / "uniform_blade_v5.inp").string()
                    << "}\nroot: {type: clamped}\nspeed: {rpm: 100}\n";
   const RotorModel r = read_rotor_model(p);
   ASSERT_EQ(r.warnings.size(), 1u);  // the unmodelled damping of the file

@@ -30,7 +30,7 @@ const fs::path kSonata = fs::path(CBM_SOURCE_DIR) / "layups/uh60a_blade.yaml";
 fs::path rotor_file(const std::string& name, const std::string& blade, const std::string& extra, double radius = 41.5) {
   const fs::path d = fs::temp_directory_path() / ("cbm_windio_rotor_" + name + "_" + std::to_string(getpid()));
   fs::create_directories(d);
-  std::ofstream(d / "rotor.yaml") << "name: small\nblades: 3\nradius: " << radius << "\n" << extra << "blade: {" << blade << "}\nspeed: {rpm: 12}\nfanplot: {modes: 4}\n";
+  std::ofstream(d / "rotor.yaml") << "name: small\nblades: 3\nroot: {type: clamped}\nradius: " << radius << "\n" << extra << "blade: {" << blade << "}\nspeed: {rpm: 12}\nfanplot: {modes: 4}\n";
   return d / "rotor.yaml";
 }
 

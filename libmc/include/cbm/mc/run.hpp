@@ -4,6 +4,7 @@
 // other ranks compute. Which worker computes a sample never changes its result, so threaded, MPI and
 // resumed runs end with the same database values and the same statistics, bit for bit.
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <string>
 
@@ -21,7 +22,10 @@ struct RunOptions {
   /// How the progress line is drawn: rewritten in place (\r, every 0.25 s) on a terminal; else one
   /// flushed line every progress_interval_s, so that a pipe or a log file sees it while it runs.
   bool progress_in_place = false;
-  double progress_interval_s = 10.0;  // [s]
+  double progress_interval_s = 10.0;  // [s]; the first line too comes after it (a short run says nothing)
+  /// Told what runs before the samples ("baseline: ..."), then "" when the samples start (the
+  /// progress line takes over): the CLI's progress ticker. Empty: nobody is told.
+  std::function<void(const std::string&)> on_stage = {};
   bool pictures = true;          // SVG pictures beside summary.json
   std::ostream* log = nullptr;   // warnings and a few lines of report; null: quiet
   int stop_after = -1;           // tests: stop (as if interrupted) after this many new samples
