@@ -14,6 +14,10 @@ void check_jobs(int jobs, const std::string& item) {
   if (jobs < 1 || jobs > kMaxJobs) throw InputError("", item, fmt::format("{} is outside [1, {}] (threads)", jobs, kMaxJobs));
 }
 
+void check_count(int value, int lo, int hi, const std::string& item) {
+  if (value < lo || value > hi) throw InputError("", item, fmt::format("{} is outside [{}, {}]", value, lo, hi));
+}
+
 void check_rpm(double rpm, const std::string& item) {
   if (!std::isfinite(rpm) || rpm < 0.0)
     throw InputError("", item, fmt::format("{} rev/min: a rotor speed must be a finite number >= 0", rpm));
@@ -54,7 +58,8 @@ void check_hover_spec(const dyn::HoverSpec& s, const std::string& source) {
 }
 
 void check_aeroelastic_options(const dyn::AeroelasticOptions& o, const dyn::RotorModel& rotor, const std::string& source) {
-  if (o.elements < 1) throw InputError(source, "elements", fmt::format("{}: at least one beam element", o.elements));
+  if (o.elements < 1 || o.elements > kMaxElements)
+    throw InputError(source, "elements", fmt::format("{} is outside [1, {}] (beam elements)", o.elements, kMaxElements));
   if (o.modes < 0) throw InputError(source, "modes", fmt::format("{}: must not be negative (0: the default set)", o.modes));
   if (o.harmonics < 0 || o.harmonics > kMaxHarmonics)
     throw InputError(source, "harmonics", fmt::format("{} is outside [1, {}] (0: the default 2N + 2)", o.harmonics, kMaxHarmonics));

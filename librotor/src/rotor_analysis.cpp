@@ -76,6 +76,8 @@ std::vector<std::string> check_mode_count(const dyn::BeamSystem& sys, int modes,
 ModesAnalysis analyse_modes(const dyn::RotorModel& rotor, std::optional<double> rpm, const RotorModesOptions& o) {
   const auto t0 = Clock::now();
   if (rpm) check_rpm(*rpm, o.rpm_item);
+  check_count(o.elements, 1, kMaxElements, "elements");
+  if (o.modes < 0) throw InputError("", modes_item(rotor, o), fmt::format("{}: a number of modes >= 1 (0: the rotor file's)", o.modes));
   ModesAnalysis out;
   out.rpm = rpm ? *rpm : rotor.nominal_rpm;
   out.system = dyn::build_beam_system(rotor.blade, {o.elements});
@@ -104,6 +106,7 @@ FanPlotAnalysis analyse_fanplot(const dyn::RotorModel& rotor, const std::vector<
   dyn::FanPlotOptions fo;
   fo.speeds_rpm = speeds_rpm.empty() ? dyn::sweep_speeds_rpm(rotor) : speeds_rpm;
   for (double s : fo.speeds_rpm) check_rpm(s, "fanplot speeds");
+  check_count(o.elements, 1, kMaxElements, "elements");
   fo.modes = o.modes > 0 ? o.modes : rotor.fanplot.modes;
   fo.problem = o.problem;
   fo.mesh.elements = o.elements;

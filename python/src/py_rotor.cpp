@@ -70,6 +70,9 @@ dyn::TrimSpec trim_from_dict(const py::dict& d) {
 }
 
 RotorModesOptions modes_options(const Rotor& r, std::optional<int> modes, int elements) {
+  // As the CLI's --modes and --elements (0 would mean "the file's" inside).
+  if (modes) check_count(*modes, 1, 100000, "modes");
+  check_count(elements, 1, kMaxElements, "elements");
   RotorModesOptions o;
   o.modes = modes.value_or(0);
   o.elements = elements;

@@ -44,6 +44,16 @@ def test_modes_at_an_impossible_speed_are_refused(rpm):
         rotor.modes(rpm=rpm)
 
 
+@pytest.mark.parametrize("kwargs, words", [(dict(modes=0), r"modes: 0 is outside \[1, 100000\]"),
+                                           (dict(elements=0), r"elements: 0 is outside \[1, 100000\]")])
+def test_counts_the_cli_refuses_are_refused(kwargs, words):
+    rotor = cbm.read_rotor(str(ROTOR))
+    with pytest.raises(cbm.InputError, match=words):
+        rotor.modes(**kwargs)
+    with pytest.raises(cbm.InputError, match=words):
+        rotor.fanplot(**kwargs)
+
+
 def test_missing_root_and_blades_are_said(tmp_path):
     r = cbm.read_rotor(str(edited_rotor(tmp_path, "no_root.yaml", lambda d: d.pop("root"))))
     assert any("root: missing" in w and "clamped" in w for w in r.warnings), r.warnings

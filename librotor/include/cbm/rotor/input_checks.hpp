@@ -18,6 +18,10 @@ namespace cbm::rotor {
 inline constexpr int kMaxJobs = 256;
 void check_jobs(int jobs, const std::string& item);
 
+/// A count given by a caller (modes, beam elements, steps): lo..hi; InputError naming `item`.
+void check_count(int value, int lo, int hi, const std::string& item);
+inline constexpr int kMaxElements = 100000;  // beam elements along a blade (the CLI's --elements limit)
+
 /// A rotor speed [rev/min]: finite and >= 0; InputError naming `item` ("--rpm", "rpm").
 void check_rpm(double rpm, const std::string& item);
 
