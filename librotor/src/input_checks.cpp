@@ -63,12 +63,19 @@ void check_aeroelastic_options(const dyn::AeroelasticOptions& o, const dyn::Roto
   if (o.modes < 0) throw InputError(source, "modes", fmt::format("{}: must not be negative (0: the default set)", o.modes));
   if (o.harmonics < 0 || o.harmonics > kMaxHarmonics)
     throw InputError(source, "harmonics", fmt::format("{} is outside [1, {}] (0: the default 2N + 2)", o.harmonics, kMaxHarmonics));
+  // The harmonic balance holds a dense Jacobian of (modes x (2H + 1)) unknowns; the default H = 2N + 2
+  // grows with the blades (1000 blades: 40,000 unknowns, 13 GB). Refused before anything is built.
+  constexpr int kModesEstimate = 10;       // hinge modes + 5 bending + 3 torsion, the default set [-]
+  constexpr double kMaxJacobianBytes = 2e9;  // beyond: no laptop holds it (with its factorisation)
   const int harmonics = o.harmonics > 0 ? o.harmonics : 2 * rotor.blades + 2;
-  if (harmonics > kMaxHarmonics)
+  const double unknowns = double(o.modes > 0 ? o.modes : kModesEstimate) * (2.0 * harmonics + 1.0);
+  const double bytes = 8.0 * unknowns * unknowns;
+  if (bytes > kMaxJacobianBytes)
     throw InputError(source, "blades",
-                     fmt::format("{} blades need {} harmonics of the blade response (2N + 2), more than the {} the periodic "
-                                 "solution holds; give fewer harmonics (--harmonics)",
-                                 rotor.blades, harmonics, kMaxHarmonics));
+                     fmt::format("{} blades with {} harmonics of the blade response{}: the periodic solution would need "
+                                 "{:.3g} GB for its Jacobian alone (limit {:.0f} GB); give fewer harmonics",
+                                 rotor.blades, harmonics, o.harmonics > 0 ? "" : " (2N + 2)", bytes / 1e9,
+                                 kMaxJacobianBytes / 1e9));
 }
 
 void check_blade_scales(const dyn::RotorModel& rotor, const std::string& source, std::vector<std::string>& warnings) {

@@ -30,7 +30,6 @@ edit_yaml "$rotor" "$tmp/blades_1000.yaml" "d['blades'] = 1000"
 edit_yaml "$rotor" "$tmp/stiff_1e42.yaml" "
 for s in d['blade']['stations']:
     s['stiffness'] = [[float(v) * 1e42 for v in row] for row in s['stiffness']]"
-edit_yaml "$src/examples/rotors/model_rotor_wind_tunnel.yaml" "$tmp/blades_40.yaml" "d['blades'] = 40"
 blade=$src/layups/uh60a_blade.yaml
 edit_yaml "$blade" "$tmp/two_at_one.yaml" "
 s = d['components']['blade']['internal_structure_2d_fem']['sections']
@@ -83,7 +82,6 @@ flight --mu nan            | x | --mu.*'nan' is not a finite number | flight $tm
 flight --shaft inf         | x | --shaft.*'inf' is not a finite number | flight $tmp/wt.yaml -o $tmp/o --shaft inf
 duplicate --stations       | x | --stations: r/R = 0.25 is given twice | blade $blade -o $tmp/o --stations 0.25,0.25
 jobs 0                     | x | --jobs.*0 | blade $blade -o $tmp/o --jobs 0
-40 blades, 2N+2 harmonics  | x | blades: 40 blades need 82 harmonics .* more than the 60 | flight $tmp/blades_40.yaml -o $tmp/o
 ROWS
 )
 

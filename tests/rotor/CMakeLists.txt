@@ -6,6 +6,7 @@ add_executable(test_rotor
   test_beam_properties.cpp
   test_sonata_placement.cpp
   test_windio_rotor.cpp
+  test_input_checks.cpp
 )
 target_include_directories(test_rotor PRIVATE ${CMAKE_SOURCE_DIR}/tests/dyn)
 target_link_libraries(test_rotor PRIVATE cbm::rotor GTest::gtest_main nlohmann_json::nlohmann_json cbm_warnings)

@@ -33,8 +33,9 @@ void check_flight_spec(const dyn::FlightSpec& spec, const std::string& source);
 /// Hover: finite collectives within +-90 deg, positive thrust coefficients.
 void check_hover_spec(const dyn::HoverSpec& spec, const std::string& source);
 
-/// The resource limits of the periodic solution: harmonics (given, or the default 2N + 2 of N blades)
-/// at most kMaxHarmonics, elements and modes at least 1 where given. InputError naming `source`.
+/// The resource limits of the periodic solution: given harmonics at most kMaxHarmonics (the CLI's
+/// --harmonics limit); the dense Jacobian of modes x (2H + 1) unknowns (H the given harmonics or the
+/// default 2N + 2 of N blades) at most 2 GB; elements 1..kMaxElements. InputError naming `source`.
 inline constexpr int kMaxHarmonics = 60;  // the blade response's harmonics; beyond: memory, not accuracy
 void check_aeroelastic_options(const dyn::AeroelasticOptions& options, const dyn::RotorModel& rotor,
                                const std::string& source);
