@@ -67,7 +67,9 @@ TEST(FanPlot, JsonKeysAsDocumented) {
   const auto j = nlohmann::json::parse(std::ifstream(dir / "fanplot.json"));
   std::vector<std::string> keys;
   for (const auto& [k, v] : j.items()) keys.push_back(k);
-  EXPECT_EQ(keys, (std::vector<std::string>{"modes", "nominal_rpm", "speeds_rpm"}));
+  // The documented keys, and beside them the units of their values (issue 20: outputs say what they are).
+  EXPECT_EQ(keys, (std::vector<std::string>{"modes", "nominal_rpm", "speeds_rpm", "units"}));
+  EXPECT_EQ(j["units"]["frequency_hz"], "Hz");
   EXPECT_EQ(j["speeds_rpm"].size(), 5u);
   EXPECT_NEAR(j["speeds_rpm"][0].get<double>(), 0.2 * r.nominal_rpm, 1e-9);
   ASSERT_EQ(j["modes"].size(), 3u);
