@@ -11,9 +11,11 @@
 #include "cbm/rotor/rotor_analysis.hpp"
 #include "cbm/dyn/modes.hpp"
 #include "cbm/dyn/steady_state.hpp"
+#include "progress.hpp"
 
 namespace CLI {
 class App;
+class Validator;
 }
 
 namespace cbm::cli {
@@ -26,6 +28,9 @@ void add_jobs_option(CLI::App& cmd, int& jobs);
 std::filesystem::path make_output_dir(const std::string& dir);
 /// Creates the directory an output file goes into, as make_output_dir.
 void make_parent_dir(const std::string& file, const std::string& option);
+/// A CLI11 check that the value is a finite number (nan and inf pass CLI11's Range checks, and a NaN
+/// would then read as "not given").
+const CLI::Validator& finite_number();
 /// "cbm: warning: ..." on stderr, one line each.
 void print_warnings(const std::vector<std::string>& warnings);
 
@@ -36,6 +41,7 @@ struct RotorOptions {
   int jobs = default_jobs();
   std::string steady = "nonlinear";
   bool no_coriolis = false;
+  Progress progress;  // --quiet
 
   dyn::SteadyModel steady_model() const {
     return steady == "linear" ? dyn::SteadyModel::Linear : dyn::SteadyModel::Nonlinear;
@@ -45,11 +51,11 @@ struct RotorOptions {
   RotorModesOptions modes_options() const;
 };
 
-/// ROTOR, -o, --modes, --elements, --jobs, --steady and --no-coriolis on `cmd`.
+/// ROTOR, -o, --modes, --elements, --jobs, --steady, --no-coriolis and --quiet on `cmd`.
 void add_rotor_options(CLI::App& cmd, RotorOptions& opt, const std::string& outputs, const std::string& modes_help);
 
-/// Reads the rotor file (cbm::read_rotor: a SONATA blade's sections meshed and solved with --jobs)
-/// and prints its warnings.
+/// Reads the rotor file (cbm::read_rotor: a SONATA blade's sections meshed and solved with --jobs,
+/// with progress lines) and prints its warnings.
 RotorAnalysis read_rotor_with_sections(const RotorOptions& opt);
 
 }  // namespace cbm::cli
