@@ -27,6 +27,7 @@ add_library(cbm_cbm
   src/mesh_assembly.cpp
   src/section_builder.cpp
   src/section_svg.cpp
+  src/section_picture.cpp
   src/blade_common.cpp
   src/blade_reader.cpp
   src/pchip.cpp

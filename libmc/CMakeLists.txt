@@ -9,7 +9,6 @@ add_library(cbm_mc
   src/evaluate.cpp
   src/store.cpp
   src/statistics.cpp
-  src/svg.cpp
   src/plots.cpp
   src/run.cpp
   src/run_mpi.cpp

@@ -1,3 +1,4 @@
+add_subdirectory(core)
 add_subdirectory(beam)
 add_subdirectory(aero)
 if(CBM_WITH_CBM)

@@ -44,6 +44,8 @@
 
 #include "cbm/aero/airfoil.hpp"
 #include "cbm/error.hpp"
+#include "cbm/output_file.hpp"
+#include "cbm/core/constants.hpp"
 
 namespace cbm::aero {
 namespace {
@@ -468,10 +470,7 @@ void write_c81(const std::filesystem::path& file, const C81Table& t) {
     for (std::size_t i = 0; i < c[k]->alpha_deg.size(); ++i)
       write_values(out, field(c[k]->alpha_deg[i]), c[k]->values, i * nm, 1, nm);
   }
-  std::ofstream os(file, std::ios::binary);
-  if (!os) throw InputError(dst, "", "cannot write the file");
-  os << out;
-  if (!os) throw InputError(dst, "", "writing failed");
+  write_text_file(file, out);
 }
 
 double lookup(const C81Coefficient& c, double alpha_deg, double mach) {
@@ -519,7 +518,7 @@ AirfoilCoefficients coefficients(const C81Table& t, double alpha_rad, double mac
   if (!std::isfinite(alpha_rad) || !std::isfinite(mach) || mach < 0.0)
     throw NumericalError(
         fmt::format("{}: alpha = {} rad, Mach = {}: need finite alpha and Mach >= 0", t.source, alpha_rad, mach));
-  const double a = wrap_angle(alpha_rad) * (180.0 / std::numbers::pi);
+  const double a = wrap_angle(alpha_rad) * kRadToDeg;
   return {lookup(t.cl, a, mach), lookup(t.cd, a, mach), lookup(t.cm, a, mach)};
 }
 

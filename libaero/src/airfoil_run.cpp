@@ -12,12 +12,11 @@
 #include <fmt/format.h>
 
 #include "cbm/error.hpp"
+#include "cbm/core/constants.hpp"
 
 namespace cbm::aero {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = kPi / 180.0;
 constexpr int kMaxCycles = 200;              // cycles = 0: marched at most (slowest lag: ~8 semichords)
 constexpr double kPeriodicTolerance = 1e-9;  // largest change of cn, cc, cm over a cycle [-]
 constexpr double kStaticMarginDeg = 2.0;     // static curves this far beyond the loop [deg]

@@ -44,12 +44,12 @@
 
 #include "inflow_peters_he.hpp"
 #include "cbm/error.hpp"
+#include "cbm/core/constants.hpp"
 
 namespace cbm::aero {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 const double kSqrt3 = std::sqrt(3.0);
 
 /// lambda_0 of uniform momentum theory: 2 l sqrt(mu^2 + (lambda_free + l)^2) = ct, by Newton safeguarded

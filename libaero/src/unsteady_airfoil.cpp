@@ -17,6 +17,7 @@
 
 #include "cbm/error.hpp"
 #include "unsteady_internal.hpp"
+#include "cbm/core/constants.hpp"
 
 namespace cbm::aero {
 namespace {
@@ -26,7 +27,6 @@ using namespace detail;
 // The state is plain data: the rotor keeps one per station and time point and copies them freely.
 static_assert(std::is_trivially_copyable_v<UnsteadyState> && std::is_standard_layout_v<UnsteadyState>);
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kUnsteadyFull = 40.0 * kDeg;  // |alpha| up to which the unsteady model acts alone [rad]
 constexpr double kUnsteadyNone = 50.0 * kDeg;  // |alpha| from which the static table acts alone [rad]
 

@@ -42,11 +42,11 @@
 #include <numbers>
 
 #include "unsteady_internal.hpp"
+#include "cbm/core/constants.hpp"
 
 namespace cbm::aero::detail {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 // Jones's two-exponential Wagner function (file header).
 constexpr double kJonesA1 = 0.165, kJonesA2 = 0.335, kJonesB1 = 0.0455, kJonesB2 = 0.3;
 // Leishman & Nguyen's factor on the non-circulatory time constants (file header) [-].

@@ -29,11 +29,11 @@
 
 #include "cbm/error.hpp"
 #include "unsteady_internal.hpp"
+#include "cbm/core/constants.hpp"
 
 namespace cbm::aero {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 // alpha1 may lie this far above the static stall angle: tabulated polars have 1 deg steps, and L-B's
 // fit has its cusp (the cn maximum) at alpha1 itself [deg].
 constexpr double kAlpha1StallMargin = 1.0;

@@ -41,11 +41,11 @@
 #include <numbers>
 
 #include "unsteady_internal.hpp"
+#include "cbm/core/constants.hpp"
 
 namespace cbm::aero::detail {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 constexpr double kParkedClock = 2.0;  // the clock stops at this many Tvl without separation [-]
 constexpr double kSeparatedF = 0.7;   // f'' at or below which a separating leading-edge stall halves Tf [-]
 

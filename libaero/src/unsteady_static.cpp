@@ -14,11 +14,11 @@
 
 #include "cbm/error.hpp"
 #include "unsteady_internal.hpp"
+#include "cbm/core/constants.hpp"
 
 namespace cbm::aero::detail {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;  // [rad/deg]
 // Mach grid of the attached-flow properties: steps fine enough that linear interpolation of the
 // Prandtl-Glauert slope 1/sqrt(1 - M^2) stays within 1 % up to the last point; held above it (the
 // indicial model is subsonic; the built-in models hold their own Mach effects near there).

@@ -32,6 +32,7 @@
 #include "cholesky.hpp"
 #include "section_solve.hpp"
 #include "solver_impl.hpp"
+#include "cbm/core/constants.hpp"
 
 namespace cbm::beam {
 namespace {
@@ -54,7 +55,7 @@ double seconds_since(double t0) { return Clock::now() - t0; }
 // Angle [deg] of the axes in which the symmetric 2x2 block [a b; b c] is diagonal.
 double principal_angle_deg(double a, double b, double c) {
   if (std::abs(b) <= 1e-14 * (std::abs(a) + std::abs(c))) return 0.0;
-  return 0.5 * std::atan2(2.0 * b, a - c) * 180.0 / std::numbers::pi;
+  return 0.5 * std::atan2(2.0 * b, a - c) * kRadToDeg;
 }
 
 }  // namespace

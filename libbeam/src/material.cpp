@@ -11,11 +11,11 @@
 #include <fmt/format.h>
 
 #include "cbm/error.hpp"
+#include "cbm/core/constants.hpp"
 
 namespace cbm::beam {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 std::string label(int id, const std::string& name) {
   return name.empty() ? fmt::format("material {}", id) : fmt::format("material {} ({})", id, name);
@@ -193,7 +193,7 @@ Matrix6d strain_rotation(const Matrix3d& Q) {
 }
 
 Matrix3d material_axes(double theta1_deg, double theta3_deg) {
-  const double t1 = theta1_deg * kPi / 180.0, t3 = theta3_deg * kPi / 180.0;
+  const double t1 = theta1_deg * kDeg, t3 = theta3_deg * kDeg;
   const double c1 = std::cos(t1), s1 = std::sin(t1), c3 = std::cos(t3), s3 = std::sin(t3);
   // Ply frame (rows y1, y2, y3 in beam coordinates): rotation by theta1 about x1.
   Matrix3d Y;

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "cbm/error.hpp"
+#include "cbm/output_file.hpp"
 
 namespace cbm::beam {
 
@@ -26,10 +27,9 @@ void write_recovery_csv(const RecoveredFields& f, std::ostream& out) {
 }
 
 void write_recovery_csv(const RecoveredFields& fields, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw InputError(path, "output", "cannot be written");
+  std::ofstream out = open_output(path);
   write_recovery_csv(fields, out);
-  if (!out) throw InputError(path, "output", "write failed");
+  close_output(out, path);
 }
 
 }  // namespace cbm::beam

@@ -18,6 +18,7 @@
 #include <fmt/format.h>
 
 #include "cbm/error.hpp"
+#include "cbm/output_file.hpp"
 
 namespace cbm::beam {
 namespace {
@@ -378,9 +379,9 @@ void write_vabs(const SectionMesh& mesh, std::ostream& out, VabsFormat format) {
 }
 
 void write_vabs(const SectionMesh& mesh, const std::string& path, VabsFormat format) {
-  std::ofstream out(path);
-  if (!out) throw InputError(path, "file", "cannot be written");
+  std::ofstream out = open_output(path);
   write_vabs(mesh, out, format);
+  close_output(out, path);
 }
 
 }  // namespace cbm::beam

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "layup_yaml.hpp"
+#include "cbm/core/constants.hpp"
 
 namespace cbm::section::detail {
 namespace {
@@ -27,7 +28,7 @@ struct Surfaces {
     const auto it = std::upper_bound(s.begin(), s.end(), x, [](double v, const Eigen::Vector2d& p) { return v < p.x(); });
     const auto& b = *it;
     const auto& a = *(it - 1);
-    return a.y() + (b.y() - a.y()) * (x - a.x()) / std::max(b.x() - a.x(), 1e-300);
+    return a.y() + (b.y() - a.y()) * (x - a.x()) / std::max(b.x() - a.x(), kTinyPositive);
   }
   explicit Surfaces(const Airfoil& af) {
     std::size_t le = 0;

@@ -68,6 +68,7 @@ BladeStrength write_blade_strength(const AnalysedBlade& ab, std::span<const Stat
       write_strength_csv_header(csv);
       write_strength_csv_rows(strength, strength.evaluate(lc[static_cast<std::size_t>(k)], true), k, csv);
     }
+    close_output(csv, base + ".csv");
     write_text_file(base + ".json", out[t].section_json + "\n");
     write_strength_svg(base + ".svg", st.model, strength, out[t].run);
   });

@@ -2,6 +2,7 @@
 // Edge refinement is disabled so that the strips and the core stay conforming; the region is
 // re-labelled by flood fill after refinement (CGAL 5.5 does not keep region labels reliably).
 #include "core_mesh.hpp"
+#include "cbm/core/constants.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -117,7 +118,7 @@ CoreMesh mesh_core(const std::vector<std::vector<Eigen::Vector2d>>& loops, doubl
             if ((a.y() > q.y()) != (b.y() > q.y()) && q.x() < a.x() + (q.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
               inside = !inside;
             const Eigen::Vector2d ab = b - a;
-            const double t = std::clamp((q - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+            const double t = std::clamp((q - a).dot(ab) / std::max(ab.squaredNorm(), kTinyPositive), 0.0, 1.0);
             if ((a + t * ab - q).squaredNorm() < clear2) {
               clear = false;
               break;

@@ -10,6 +10,7 @@
 #include "bspline.hpp"
 #include "cbm/error.hpp"
 #include "polyline.hpp"
+#include "cbm/core/constants.hpp"
 
 namespace cbm::section {
 namespace {
@@ -63,14 +64,14 @@ struct SplinePiece {
     l = std::clamp(l, 0.0, length());
     const auto it = std::upper_bound(len.begin(), len.end(), l);
     const std::size_t i = std::min<std::size_t>(std::max<std::ptrdiff_t>(it - len.begin(), 1) - 1, len.size() - 2);
-    double uu = u[i] + (u[i + 1] - u[i]) * (l - len[i]) / std::max(len[i + 1] - len[i], 1e-300);
+    double uu = u[i] + (u[i + 1] - u[i]) * (l - len[i]) / std::max(len[i + 1] - len[i], kTinyPositive);
     // Newton on the arc length inside the interval (the integrand is smooth there).
     for (int k = 0; k < 2; ++k) {
       const double m = 0.5 * (u[i] + uu), h = 0.5 * (uu - u[i]);
       const double g = std::sqrt(3.0 / 5.0);
       const double part = h * (5.0 / 9.0 * curve.derivative(m - g * h).norm() + 8.0 / 9.0 * curve.derivative(m).norm() +
                                5.0 / 9.0 * curve.derivative(m + g * h).norm());
-      const double speed = std::max(curve.derivative(uu).norm(), 1e-300);
+      const double speed = std::max(curve.derivative(uu).norm(), kTinyPositive);
       uu = std::clamp(uu - (len[i] + part - l) / speed, u[i], u[i + 1]);
     }
     return uu;
@@ -86,7 +87,7 @@ struct Piece {
 };
 
 Vector2d rotate(const Vector2d& p, double deg) {
-  const double c = std::cos(deg * std::numbers::pi / 180.0), s = std::sin(deg * std::numbers::pi / 180.0);
+  const double c = std::cos(deg * kDeg), s = std::sin(deg * kDeg);
   return {c * p.x() - s * p.y(), s * p.x() + c * p.y()};
 }
 
@@ -161,7 +162,7 @@ void add_coordinate_pieces(OuterCurve::Impl& impl, const std::vector<Vector2d>& 
   for (int i = 0; i < n; ++i) {
     const Vector2d u = q[i] - q[(i - 1 + n) % n], v = q[(i + 1) % n] - q[i];
     const double turn = std::abs(std::atan2(u.x() * v.y() - u.y() * v.x(), u.dot(v)));
-    if (turn > kCornerTurnDeg * std::numbers::pi / 180.0) corner.push_back(i);
+    if (turn > kCornerTurnDeg * kDeg) corner.push_back(i);
   }
   auto spline = [&](const std::vector<Vector2d>& pts, bool periodic) {
     Piece p;
@@ -322,7 +323,7 @@ double OuterCurve::project(const Vector2d& p) const {
     const Vector2d& b = d[(i + 1) % d.size()];
     const double s1 = i + 1 < d.size() ? impl_->dense_s[i + 1] : 1.0;
     const Vector2d ab = b - a;
-    const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+    const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), kTinyPositive), 0.0, 1.0);
     const double dist = (a + t * ab - p).squaredNorm();
     if (dist < best) best = dist, best_s = impl_->dense_s[i] + t * (s1 - impl_->dense_s[i]);
   }

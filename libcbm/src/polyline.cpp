@@ -1,4 +1,5 @@
 #include "polyline.hpp"
+#include "cbm/core/constants.hpp"
 
 #include <algorithm>
 #include <numeric>
@@ -8,7 +9,7 @@ namespace cbm::section::detail {
 bool segments_intersect(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
                         const Eigen::Vector2d& d, double& t) {
   const Eigen::Vector2d r = b - a, q = d - c;
-  const double scale = std::max({r.squaredNorm(), q.squaredNorm(), 1e-300});
+  const double scale = std::max({r.squaredNorm(), q.squaredNorm(), kTinyPositive});
   const double denom = r.x() * q.y() - r.y() * q.x();
   const Eigen::Vector2d ac = c - a;
   if (std::abs(denom) > 1e-14 * scale) {

@@ -78,6 +78,7 @@ SectionStrengthResult section_strength(const SectionAnalysis& s, std::span<const
   } else {
     std::ofstream csv = open_output(base + "_strength.csv");
     run = run_strength(strength, cases, &csv);
+    close_output(csv, base + "_strength.csv");
   }
   const double secs = seconds(t0, Clock::now());
   if (!base.empty()) {

@@ -1,13 +1,16 @@
-// SVG section picture. Pixel coordinates are computed here (x3 up on the page), so text is never mirrored.
+// SVG section picture, drawn with the toolkit's one SVG writer (cbm/core/svg.hpp) and the parts it
+// shares with the strength picture (section_picture.hpp).
 #include "cbm/cbm/section_svg.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <numbers>
-#include <sstream>
 
-#include "cbm/error.hpp"
+#include <fmt/format.h>
+
+#include "cbm/core/constants.hpp"
+#include "cbm/core/svg.hpp"
+#include "cbm/output_file.hpp"
+#include "section_picture.hpp"
 
 namespace cbm::section {
 namespace {
@@ -19,218 +22,188 @@ constexpr const char* kPalette[] = {"#4e79a7", "#f28e2b", "#59a14f", "#e15759", 
                                     "#76b7b2", "#ff9da7", "#9c755f", "#bab0ac", "#1f77b4", "#8c564b"};
 constexpr int kPaletteSize = sizeof(kPalette) / sizeof(kPalette[0]);
 
-std::string fmt2(double v) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(2);
-  s << v;
-  return s.str();
+using detail::SectionFrame;
+using plot::Paint;
+using plot::Svg;
+using plot::TextStyle;
+
+std::string fmt2(double v) { return fmt::format("{:.2f}", v); }
+
+// The geometry of the page: the drawing, below it the legend (left) and, for a slender
+// (airfoil-like) section, the leading-edge detail (right): the front 12 % of the width, enlarged.
+struct Layout {
+  SectionFrame f;
+  bool inset = false;
+  double ix0 = 0.0;       // left end of the detail window [m]
+  double inset_w = 0.0;   // [px]
+  double k = 1.0;         // enlargement of the detail over the main view [-]
+  double inset_h = 0.0;   // [px]
+  double below = 0.0;     // top of the legend and detail area [px]
+  double W = 0.0, H = 0.0;
+};
+
+Layout layout(const SectionModel& model, const SvgOptions& opt) {
+  constexpr double margin = 40.0;
+  Layout l;
+  l.W = opt.width_px;
+  l.f = detail::section_frame(model, l.W, margin, margin);
+  const double span = l.f.hi.x() - l.f.lo.x();
+  l.inset = span > 3.0 * (l.f.hi.y() - l.f.lo.y());
+  l.ix0 = l.f.hi.x() - 0.12 * span;
+  l.inset_w = 0.5 * l.W - margin;
+  l.k = l.inset ? l.inset_w / ((l.f.hi.x() - l.ix0) * l.f.scale) : 1.0;
+  l.inset_h = l.inset ? l.f.height() * l.k : 0.0;
+  l.below = l.f.height() + margin + 40.0;
+  const double legend_h =
+      30.0 + 18.0 * (static_cast<double>(model.mesh.materials.size()) + static_cast<double>(model.regions.size()) + 5);
+  l.H = static_cast<double>(std::lround(l.below + std::max(legend_h, l.inset_h + 30.0) + margin));
+  return l;
 }
 
-std::string escape(const std::string& t) {
-  std::string o;
-  for (char c : t) {
-    if (c == '&') o += "&amp;";
-    else if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else o += c;
-  }
-  return o;
-}
-
-// 1, 2 or 5 times a power of ten, close to `target`.
-double nice_length(double target) {
-  const double p = std::pow(10.0, std::floor(std::log10(target)));
-  for (double m : {5.0, 2.0, 1.0})
-    if (m * p <= target) return m * p;
-  return p;
-}
-
-std::string length_label(double metres) {
-  if (metres >= 1.0) return fmt2(metres) + " m";
-  if (metres >= 1e-2) return std::to_string(static_cast<int>(std::lround(metres * 1e3))) + " mm";
-  std::ostringstream s;
-  s << metres * 1e3 << " mm";
-  return s.str();
-}
-
-}  // namespace
-
-std::string section_svg(const SectionModel& model, const SectionProperties* props, const SvgOptions& opt) {
+// Ply-angle ticks at theta1 + theta3: the layer tangent turned by the ply angle, i.e. the ply seen
+// unrolled with the beam axis x1 drawn along the tangent (a 0 deg ply, fibres along x1, gives a tick
+// along the layer); on layer elements big enough in the view that shows them.
+void define_ply_ticks(Svg& svg, const SectionModel& model, const Layout& l) {
   const SectionMesh& m = model.mesh;
-  Vector2d lo = m.nodes.rowwise().minCoeff(), hi = m.nodes.rowwise().maxCoeff();
-  for (const auto& p : model.outer) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  const double margin = 40.0;
-  const double W = opt.width_px;
-  const double scale = (W - 2 * margin) / std::max(hi.x() - lo.x(), 1e-300);  // [px/m]
-  const double plot_h = (hi.y() - lo.y()) * scale;
-  auto X = [&](double x2) { return margin + (x2 - lo.x()) * scale; };
-  auto Y = [&](double x3) { return margin + (hi.y() - x3) * scale; };
-
-  // Leading-edge detail for slender (airfoil-like) sections: the front 12 % of the width, enlarged.
-  const double span = hi.x() - lo.x();
-  const bool inset = span > 3.0 * (hi.y() - lo.y());
-  const double ix0 = hi.x() - 0.12 * span;  // [m]
-  const double inset_w = 0.5 * W - margin;
-  const double k = inset ? inset_w / ((hi.x() - ix0) * scale) : 1.0;  // enlargement of the main view
-  const double inset_h = inset ? (hi.y() - lo.y()) * scale * k : 0.0;
-  const double below = plot_h + margin + 40.0;  // top of the legend / inset area [px]
-  const int nregions = static_cast<int>(model.regions.size());
-  const double legend_h = 30.0 + 18.0 * (static_cast<double>(m.materials.size()) + nregions + 5);
-  const double H = below + std::max(legend_h, inset_h + 30.0) + margin;
-
-  std::ostringstream s;
-  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" width=\"" << W
-    << "\" height=\"" << std::lround(H) << "\" viewBox=\"0 0 " << W << " " << std::lround(H)
-    << "\" font-family=\"sans-serif\" font-size=\"13\">\n";
-  s << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  s << "<title>" << escape(m.name) << "</title>\n";
-  // The section drawing, defined once and used twice (main view and detail).
-  s << "<defs>\n<g id=\"section\">\n";
-  s << "<g stroke=\"#222\" stroke-width=\"" << (opt.draw_mesh ? 0.15 : 0.0) << "\" stroke-opacity=\"0.6\" stroke-linejoin=\"round\">\n";
-  for (const Element& e : m.elements) {
-    const bool quad = e.type == ElementType::Quad4 || e.type == ElementType::Quad8 || e.type == ElementType::Quad9;
-    const int nc = quad ? 4 : 3;
-    s << "<polygon fill=\"" << kPalette[e.material % kPaletteSize] << "\" points=\"";
-    for (int i = 0; i < nc; ++i) s << fmt2(X(m.nodes(0, e.nodes[i]))) << "," << fmt2(Y(m.nodes(1, e.nodes[i]))) << " ";
-    s << "\"/>\n";
-  }
-  s << "</g>\n<polygon fill=\"none\" stroke=\"black\" stroke-width=\"0.8\" points=\"";
-  for (const auto& p : model.outer) s << fmt2(X(p.x())) << "," << fmt2(Y(p.y())) << " ";
-  s << "\"/>\n</g>\n";
-  // Ply-angle ticks at theta1 + theta3: the layer tangent turned by the ply angle, i.e. the ply seen
-  // unrolled with the beam axis x1 drawn along the tangent (a 0 deg ply, fibres along x1, gives a tick
-  // along the layer); on layer elements big enough in the view that shows them.
-  s << "<g id=\"ticks\" stroke=\"black\" stroke-width=\"" << fmt2(0.7 / k) << "\">\n";
+  svg.group_begin({.id = "ticks", .stroke = "black", .stroke_width = std::stod(fmt2(0.7 / l.k))});
   for (std::size_t e = 0; e < m.elements.size(); ++e) {
     const Element& el = m.elements[e];
     if (model.regions[model.element_region[e]].kind != RegionKind::Layer) continue;
-    const int nc = el.type == ElementType::Quad4 || el.type == ElementType::Quad8 ? 4 : 3;
+    const int nc = corner_count(el.type);
     Vector2d c = Vector2d::Zero();
     double size = 1e300;
     for (int i = 0; i < nc; ++i) {
       c += m.nodes.col(el.nodes[i]) / nc;
       size = std::min(size, (m.nodes.col(el.nodes[(i + 1) % nc]) - m.nodes.col(el.nodes[i])).norm());
     }
-    const double len = 0.35 * size * scale;  // half length in main-view pixels
-    if (len * k < 2.0) continue;
-    const double a = (el.theta1 + el.theta3) * std::numbers::pi / 180.0;
+    const double len = 0.35 * size * l.f.scale;  // half length in main-view pixels
+    if (len * l.k < 2.0) continue;
+    const double a = (el.theta1 + el.theta3) * kDeg;
     const Vector2d d(std::cos(a), std::sin(a));
-    s << "<line x1=\"" << fmt2(X(c.x()) - len * d.x()) << "\" y1=\"" << fmt2(Y(c.y()) + len * d.y()) << "\" x2=\""
-      << fmt2(X(c.x()) + len * d.x()) << "\" y2=\"" << fmt2(Y(c.y()) - len * d.y()) << "\"/>\n";
+    svg.line(l.f.X(c.x()) - len * d.x(), l.f.Y(c.y()) + len * d.y(), l.f.X(c.x()) + len * d.x(), l.f.Y(c.y()) - len * d.y(),
+             Paint{.stroke = ""});
   }
-  s << "</g>\n";
-  if (inset)
-    s << "<clipPath id=\"le\"><rect x=\"" << fmt2(X(ix0)) << "\" y=\"" << fmt2(Y(hi.y())) << "\" width=\""
-      << fmt2((hi.x() - ix0) * scale) << "\" height=\"" << fmt2(plot_h) << "\"/></clipPath>\n";
-  s << "</defs>\n<use xlink:href=\"#section\"/>\n";
-  if (k <= 1.0) s << "<use xlink:href=\"#ticks\"/>\n";
-  // Webs (zero thickness lines between the segments).
-  for (const auto& w : model.webs)
-    s << "<line x1=\"" << fmt2(X(w[0].x())) << "\" y1=\"" << fmt2(Y(w[0].y())) << "\" x2=\"" << fmt2(X(w[1].x()))
-      << "\" y2=\"" << fmt2(Y(w[1].y())) << "\" stroke=\"black\" stroke-width=\"0.6\" stroke-dasharray=\"3,2\"/>\n";
-  // Section frame origin and axes.
+  svg.group_end();
+}
+
+// The section drawing (mesh coloured by material, outline) and the ticks, defined once and used
+// twice (main view and detail).
+void define_drawing(Svg& svg, const SectionModel& model, const Layout& l, const SvgOptions& opt) {
+  const SectionMesh& m = model.mesh;
+  svg.defs_begin();
+  svg.group_begin({.id = "section"});
+  detail::draw_elements(
+      svg, m, l.f, [&](std::size_t e) { return kPalette[m.elements[e].material % kPaletteSize]; }, opt.draw_mesh ? 0.15 : 0.0,
+      0.6);
+  detail::draw_outline(svg, model, l.f, 0.8, false);
+  svg.group_end();
+  define_ply_ticks(svg, model, l);
+  if (l.inset) svg.clip_rect("le", l.f.X(l.ix0), l.f.Y(l.f.hi.y()), (l.f.hi.x() - l.ix0) * l.f.scale, l.f.height());
+  svg.defs_end();
+}
+
+struct Centre {
+  const char* name;
+  Vector2d p;
+  int kind;  // 0 circle, 1 cross, 2 square
+  const char* colour;
+};
+
+void marker(Svg& svg, double x, double y, const Centre& c) {
+  if (c.kind == 0) svg.circle(x, y, 5, Paint{.stroke = c.colour, .stroke_width = 2});
+  else if (c.kind == 1) svg.cross(x, y, 6, c.colour, 2);
+  else svg.rect(x - 5, y - 5, 10, 10, Paint{.stroke = c.colour, .stroke_width = 2});
+}
+
+// The section frame's origin and axes, the centres, the scale bar.
+void draw_frame_marks(Svg& svg, const Layout& l, const std::vector<Centre>& centres) {
+  const SectionFrame& f = l.f;
   const double ax = 30.0;
-  s << "<g stroke=\"#333\" stroke-width=\"1.2\"><line x1=\"" << fmt2(X(0)) << "\" y1=\"" << fmt2(Y(0)) << "\" x2=\""
-    << fmt2(X(0) + ax) << "\" y2=\"" << fmt2(Y(0)) << "\"/><line x1=\"" << fmt2(X(0)) << "\" y1=\"" << fmt2(Y(0))
-    << "\" x2=\"" << fmt2(X(0)) << "\" y2=\"" << fmt2(Y(0) - ax) << "\"/></g>\n";
-  s << "<text x=\"" << fmt2(X(0) + ax + 3) << "\" y=\"" << fmt2(Y(0) + 4) << "\" font-size=\"11\">x2</text><text x=\""
-    << fmt2(X(0) - 6) << "\" y=\"" << fmt2(Y(0) - ax - 4) << "\" font-size=\"11\">x3</text>\n";
-  // Centre markers (values in the legend).
-  auto marker = [&](double x, double y, int kind, const char* colour) {
-    std::ostringstream o;
-    if (kind == 0)
-      o << "<circle cx=\"" << fmt2(x) << "\" cy=\"" << fmt2(y) << "\" r=\"5\" fill=\"none\" stroke=\"" << colour
-        << "\" stroke-width=\"2\"/>";
-    else if (kind == 1)
-      o << "<path d=\"M " << fmt2(x - 6) << " " << fmt2(y) << " L " << fmt2(x + 6) << " " << fmt2(y) << " M " << fmt2(x) << " "
-        << fmt2(y - 6) << " L " << fmt2(x) << " " << fmt2(y + 6) << "\" stroke=\"" << colour << "\" stroke-width=\"2\"/>";
-    else
-      o << "<rect x=\"" << fmt2(x - 5) << "\" y=\"" << fmt2(y - 5) << "\" width=\"10\" height=\"10\" fill=\"none\" stroke=\""
-        << colour << "\" stroke-width=\"2\"/>";
-    return o.str();
-  };
-  struct Centre {
-    const char* name;
-    Vector2d p;
-    int kind;
-    const char* colour;
-  };
-  std::vector<Centre> centres;
-  if (props) {
-    centres = {{"mass centre", props->mass_center, 0, "#c00000"},
-               {"tension centre", props->tension_center, 1, "#006000"},
-               {"shear centre", props->shear_center, 2, "#0030c0"}};
-    for (const auto& c : centres) s << marker(X(c.p.x()), Y(c.p.y()), c.kind, c.colour) << "\n";
-  }
-  // Scale bar.
-  const double bar = nice_length((hi.x() - lo.x()) / 5.0);
-  const double by = plot_h + margin + 20.0;
-  s << "<g stroke=\"black\" stroke-width=\"2\"><line x1=\"" << margin << "\" y1=\"" << fmt2(by) << "\" x2=\""
-    << fmt2(margin + bar * scale) << "\" y2=\"" << fmt2(by) << "\"/></g><text x=\"" << fmt2(margin + bar * scale + 8)
-    << "\" y=\"" << fmt2(by + 4) << "\">" << length_label(bar) << "</text>\n";
-  // Legend: materials, centres, regions with their ply angles.
-  double ly = below + 12.0;
-  s << "<text x=\"" << margin << "\" y=\"" << fmt2(ly) << "\" font-weight=\"bold\">" << escape(m.name) << "</text>\n";
+  svg.line(f.X(0), f.Y(0), f.X(0) + ax, f.Y(0), "#333", 1.2);
+  svg.line(f.X(0), f.Y(0), f.X(0), f.Y(0) - ax, "#333", 1.2);
+  svg.text(f.X(0) + ax + 3, f.Y(0) + 4, "x2", 11);
+  svg.text(f.X(0) - 6, f.Y(0) - ax - 4, "x3", 11);
+  for (const auto& c : centres) marker(svg, f.X(c.p.x()), f.Y(c.p.y()), c);
+  const double bar = detail::nice_length((f.hi.x() - f.lo.x()) / 5.0);
+  detail::scale_bar(svg, f.margin, f.height() + f.margin + 20.0, bar * f.scale, detail::length_label(bar));
+}
+
+// Legend: materials, centres, regions with their ply angles.
+void draw_legend(Svg& svg, const SectionModel& model, const Layout& l, const std::vector<Centre>& centres) {
+  const SectionMesh& m = model.mesh;
+  const double x = l.f.margin;
+  double ly = l.below + 12.0;
+  svg.text(x, ly, m.name, TextStyle{.size = 13, .bold = true});
   std::vector<bool> used(m.materials.size(), false);  // a file's materials the section does not use stay out
   for (const Element& e : m.elements) used[e.material] = true;
   for (std::size_t i = 0; i < m.materials.size(); ++i) {
     if (!used[i]) continue;
     ly += 18.0;
-    s << "<rect x=\"" << margin << "\" y=\"" << fmt2(ly - 11) << "\" width=\"22\" height=\"13\" fill=\"" << kPalette[i % kPaletteSize]
-      << "\" stroke=\"#222\" stroke-width=\"0.5\"/><text x=\"" << margin + 30 << "\" y=\"" << fmt2(ly) << "\">"
-      << escape(m.materials[i].name) << "</text>\n";
+    svg.rect(x, ly - 11, 22, 13, Paint{.fill = kPalette[i % kPaletteSize], .stroke = "#222", .stroke_width = 0.5});
+    svg.text(x + 30, ly, m.materials[i].name, 13);
   }
   for (const auto& c : centres) {
     ly += 18.0;
-    s << marker(margin + 11, ly - 4, c.kind, c.colour) << "<text x=\"" << margin + 30 << "\" y=\"" << fmt2(ly) << "\">" << c.name
-      << " (" << fmt2(c.p.x() * 1e3) << ", " << fmt2(c.p.y() * 1e3) << ") mm</text>\n";
+    marker(svg, x + 11, ly - 4, c);
+    svg.text(x + 30, ly, fmt::format("{} ({}, {}) mm", c.name, fmt2(c.p.x() * 1e3), fmt2(c.p.y() * 1e3)), 13);
   }
   ly += 26.0;
-  s << "<text x=\"" << margin << "\" y=\"" << fmt2(ly) << "\" font-weight=\"bold\">segment: region, material, theta3</text>\n";
-  for (int r = 0; r < nregions; ++r) {
+  svg.text(x, ly, "segment: region, material, theta3", TextStyle{.size = 13, .bold = true});
+  for (std::size_t r = 0; r < model.regions.size(); ++r) {
     const Region& g = model.regions[r];
     double theta3 = 0.0;
     for (std::size_t e = 0; e < m.elements.size(); ++e)
-      if (model.element_region[e] == r) {
+      if (model.element_region[e] == static_cast<int>(r)) {
         theta3 = m.elements[e].theta3;
         break;
       }
     ly += 18.0;
-    s << "<rect x=\"" << margin << "\" y=\"" << fmt2(ly - 11) << "\" width=\"12\" height=\"13\" fill=\""
-      << kPalette[g.material % kPaletteSize] << "\"/><text x=\"" << margin + 20 << "\" y=\"" << fmt2(ly) << "\">" << g.segment
-      << ": " << escape(g.name) << ", " << escape(m.materials[g.material].name);
-    if (g.kind == RegionKind::Layer) s << ", " << theta3 << " deg";
-    s << "</text>\n";
+    svg.rect(x, ly - 11, 12, 13, Paint{.fill = kPalette[g.material % kPaletteSize]});
+    svg.text(x + 20, ly,
+             fmt::format("{}: {}, {}{}", g.segment, g.name, m.materials[g.material].name,
+                         g.kind == RegionKind::Layer ? fmt::format(", {:g} deg", theta3) : std::string()),
+             13);
   }
-  s << "<text x=\"" << margin << "\" y=\"" << fmt2(ly + 22.0)
-    << "\">ticks: ply angle theta3 drawn from the layer tangent (0 deg: fibres along x1)</text>\n";
-  if (inset) {
-    // Detail: main-view pixels of the front 12 % mapped onto the right half below the drawing.
-    const double ox = W - margin - inset_w, oy = below + 20.0;
-    s << "<text x=\"" << fmt2(ox) << "\" y=\"" << fmt2(below + 12.0) << "\" font-weight=\"bold\">leading edge, x "
-      << fmt2(k) << " (with ply-angle ticks)</text>\n";
-    s << "<g transform=\"translate(" << fmt2(ox) << "," << fmt2(oy) << ") scale(" << fmt2(k) << ") translate("
-      << fmt2(-X(ix0)) << "," << fmt2(-Y(hi.y())) << ")\"><g clip-path=\"url(#le)\"><use xlink:href=\"#section\"/>"
-      << "<use xlink:href=\"#ticks\"/></g></g>\n";
-    s << "<rect x=\"" << fmt2(ox) << "\" y=\"" << fmt2(oy) << "\" width=\"" << fmt2(inset_w) << "\" height=\"" << fmt2(inset_h)
-      << "\" fill=\"none\" stroke=\"#888\"/>\n";
-    s << "<rect x=\"" << fmt2(X(ix0)) << "\" y=\"" << fmt2(Y(hi.y())) << "\" width=\"" << fmt2((hi.x() - ix0) * scale)
-      << "\" height=\"" << fmt2(plot_h) << "\" fill=\"none\" stroke=\"#888\" stroke-dasharray=\"4,3\"/>\n";
-    const double bar2 = nice_length((hi.x() - ix0) / 4.0);
-    s << "<g stroke=\"black\" stroke-width=\"2\"><line x1=\"" << fmt2(ox) << "\" y1=\"" << fmt2(oy + inset_h + 16) << "\" x2=\""
-      << fmt2(ox + bar2 * scale * k) << "\" y2=\"" << fmt2(oy + inset_h + 16) << "\"/></g><text x=\""
-      << fmt2(ox + bar2 * scale * k + 8) << "\" y=\"" << fmt2(oy + inset_h + 20) << "\">" << length_label(bar2) << "</text>\n";
-  }
-  s << "</svg>\n";
-  return s.str();
+  svg.text(x, ly + 22.0, "ticks: ply angle theta3 drawn from the layer tangent (0 deg: fibres along x1)", 13);
+}
+
+// Detail: main-view pixels of the front 12 % mapped onto the right half below the drawing.
+void draw_leading_edge(Svg& svg, const Layout& l) {
+  const SectionFrame& f = l.f;
+  const double ox = l.W - f.margin - l.inset_w, oy = l.below + 20.0;
+  svg.text(ox, l.below + 12.0, fmt::format("leading edge, x {} (with ply-angle ticks)", fmt2(l.k)),
+           TextStyle{.size = 13, .bold = true});
+  detail::draw_enlarged(svg, {"section", "ticks"}, "le", f.X(l.ix0), f.Y(f.hi.y()), fmt2(l.k), ox, oy);
+  svg.rect(ox, oy, l.inset_w, l.inset_h, Paint{.stroke = "#888"});
+  svg.rect(f.X(l.ix0), f.Y(f.hi.y()), (f.hi.x() - l.ix0) * f.scale, f.height(), Paint{.stroke = "#888", .dash = "4,3"});
+  const double bar = detail::nice_length((f.hi.x() - l.ix0) / 4.0);
+  detail::scale_bar(svg, ox, oy + l.inset_h + 16, bar * f.scale * l.k, detail::length_label(bar));
+}
+
+}  // namespace
+
+std::string section_svg(const SectionModel& model, const SectionProperties* props, const SvgOptions& opt) {
+  const Layout l = layout(model, opt);
+  Svg svg(l.W, l.H);
+  svg.title(model.mesh.name);
+  define_drawing(svg, model, l, opt);
+  svg.use("section");
+  if (l.k <= 1.0) svg.use("ticks");
+  detail::draw_webs(svg, model, l.f, 0.6, false);  // zero-thickness lines between the segments
+  std::vector<Centre> centres;
+  if (props)
+    centres = {{"mass centre", props->mass_center, 0, "#c00000"},
+               {"tension centre", props->tension_center, 1, "#006000"},
+               {"shear centre", props->shear_center, 2, "#0030c0"}};
+  draw_frame_marks(svg, l, centres);
+  draw_legend(svg, model, l, centres);
+  if (l.inset) draw_leading_edge(svg, l);
+  return svg.str();
 }
 
 void write_section_svg(const std::string& path, const SectionModel& model, const SectionProperties* props,
                        const SvgOptions& options) {
-  std::ofstream f(path);
-  if (!f) throw InputError(path, "svg", "cannot be written");
-  f << section_svg(model, props, options);
+  write_text_file(path, section_svg(model, props, options));
 }
 
 }  // namespace cbm::section

@@ -1,34 +1,24 @@
-// Strength pictures. Pixel coordinates are computed here (x3 up on the page), as in section_svg.cpp.
+// Strength pictures, drawn with the toolkit's one SVG writer (cbm/core/svg.hpp) and the parts they
+// share with the section picture (section_picture.hpp): one function per part of the page.
 #include "cbm/cbm/strength_svg.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "cbm/cbm/plot_svg.hpp"
+#include "cbm/core/svg.hpp"
 #include "cbm/error.hpp"
+#include "cbm/output_file.hpp"
+#include "section_picture.hpp"
 
 namespace cbm::section {
 namespace {
 
 using Eigen::Vector2d;
-
-std::string f2(double v) { return fmt::format("{:.2f}", v); }
-
-std::string escape(const std::string& t) {
-  std::string o;
-  for (char c : t) {
-    if (c == '&') o += "&amp;";
-    else if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else o += c;
-  }
-  return o;
-}
 
 // Diverging blue - yellow - red map (ColorBrewer RdYlBu, reversed) on t in [0, 1].
 std::string colour(double t) {
@@ -65,107 +55,110 @@ StrengthLayers strength_layers(const SectionModel& model) {
   return out;
 }
 
-std::string strength_svg(const SectionModel& model, const SectionStrength& strength, const SectionStrengthRun& run,
-                         const StrengthSvgOptions& opt) {
+namespace {
+
+using detail::SectionFrame;
+using plot::Paint;
+using plot::Svg;
+using plot::TextStyle;
+
+// The page: the section on top; below it the colour bar (right), the ratios as text (left) and the
+// enlarged detail around the critical point (right).
+struct Layout {
+  SectionFrame f;
+  double W = 0.0, H = 0.0;
+  bool has_critical = false;
+  Vector2d cp;           // the critical point (or the middle of the section) [m]
+  double half = 0.0;     // half side of the detail window [m]
+  Vector2d d0;           // lower-left corner of the detail window [m]
+  double detail_px = 0;  // side of the detail view [px]
+  double k = 1.0;        // enlargement of the detail over the main view [-]
+  double below = 0.0;    // top of the area below the section [px]
+  // The detail window's top-left corner and side on the page [px].
+  double wx() const { return f.X(d0.x()); }
+  double wy() const { return f.Y(d0.y() + 2 * half); }
+  double wside() const { return 2 * half * f.scale; }
+};
+
+// Detail window around the critical point: a square of 3 % of the section width or eight sizes of
+// the critical element, whichever is larger, kept inside the section's bounding box where it fits.
+Layout layout(const SectionModel& model, const SectionStrength& strength, const StrengthEnvelope& env,
+              const StrengthSvgOptions& opt) {
+  constexpr double margin = 40.0, top = 56.0;
   const SectionMesh& m = model.mesh;
-  const StrengthEnvelope& env = run.envelope;
-  const std::size_t ne = m.elements.size();
-  Vector2d lo = m.nodes.rowwise().minCoeff(), hi = m.nodes.rowwise().maxCoeff();
-  for (const auto& p : model.outer) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  const double margin = 40.0, W = opt.width_px;
-  const double scale = (W - 2 * margin) / std::max(hi.x() - lo.x(), 1e-300);  // [px/m]
-  const double top = 56.0;
-  const double plot_h = (hi.y() - lo.y()) * scale;
-  auto X = [&](double x2) { return margin + (x2 - lo.x()) * scale; };
-  auto Y = [&](double x3) { return top + (hi.y() - x3) * scale; };
-
-  // Failure index 1/R per element on a fixed scale 0..1 (red: at failure); failed elements (R < 1)
-  // in one colour of their own, so that a single hot spot does not wash out the rest of the picture.
-  int failed = 0;
-  for (std::size_t e = 0; e < ne && e < env.ratio.size(); ++e) failed += env.evaluated[e] && env.ratio[e] < 1.0;
-  const bool has_critical = env.critical.element >= 0;
-  const Vector2d cp = has_critical ? env.critical.x : Vector2d(0.5 * (lo + hi));
-
-  // Detail window around the critical point: a square of 3 % of the section width or eight sizes of the
-  // critical element, whichever is larger, kept inside the section's bounding box where it fits.
+  Layout l;
+  l.W = opt.width_px;
+  l.f = detail::section_frame(model, l.W, margin, top);
+  const Vector2d lo = l.f.lo, hi = l.f.hi;
+  l.has_critical = env.critical.element >= 0;
+  l.cp = l.has_critical ? env.critical.x : Vector2d(0.5 * (lo + hi));
   double elem = 0.0;
-  if (has_critical) {
+  if (l.has_critical) {
     const Element& ce = m.elements[env.critical.element];
     for (int i = 0; i < corner_count(ce.type); ++i)
       for (int j = 0; j < i; ++j) elem = std::max(elem, (m.nodes.col(ce.nodes[i]) - m.nodes.col(ce.nodes[j])).norm());
   }
-  const double half = std::max(0.015 * (hi.x() - lo.x()), 4.0 * elem);
-  Vector2d d0(cp.x() - half, cp.y() - half);
+  l.half = std::max(0.015 * (hi.x() - lo.x()), 4.0 * elem);
+  l.d0 = Vector2d(l.cp.x() - l.half, l.cp.y() - l.half);
   for (int k = 0; k < 2; ++k)
-    if (2.0 * half <= hi(k) - lo(k)) d0(k) = std::clamp(d0(k), lo(k), hi(k) - 2.0 * half);
-  const double detail_px = 0.5 * W - 1.5 * margin;
-  const double k = detail_px / (2.0 * half * scale);  // enlargement of the main view
-  const double below = top + plot_h + 30.0;
+    if (2.0 * l.half <= hi(k) - lo(k)) l.d0(k) = std::clamp(l.d0(k), lo(k), hi(k) - 2.0 * l.half);
+  l.detail_px = 0.5 * l.W - 1.5 * margin;
+  l.k = l.detail_px / (2.0 * l.half * l.f.scale);
+  l.below = top + l.f.height() + 30.0;
   const double text_h = 28.0 + 18.0 * static_cast<double>(summary_criteria().size() + 8 + strength.layers().layers.size());
-  const double H = below + std::max(detail_px + 40.0, text_h) + margin;
+  l.H = static_cast<double>(std::lround(l.below + std::max(l.detail_px + 40.0, text_h) + margin));
+  return l;
+}
 
-  std::ostringstream s;
-  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" width=\"" << W
-    << "\" height=\"" << std::lround(H) << "\" viewBox=\"0 0 " << W << " " << std::lround(H)
-    << "\" font-family=\"sans-serif\" font-size=\"13\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  s << "<text x=\"" << margin << "\" y=\"24\" font-size=\"16\" font-weight=\"bold\">" << escape(m.name)
-    << ": worst failure index 1/R over the criteria and " << run.cases.size() << " load case"
-    << (run.cases.size() == 1 ? "" : "s") << "</text>\n";
-  s << "<text x=\"" << margin << "\" y=\"42\" font-size=\"12\">R: strength ratio, the factor on the load case at "
-       "first failure; 1/R is the failure index that grows in proportion to the load for every criterion</text>\n";
-  s << "<defs>\n<g id=\"sec\">\n<g stroke=\"#222\" stroke-width=\"" << (opt.draw_mesh ? 0.12 : 0.0)
-    << "\" stroke-opacity=\"0.5\" stroke-linejoin=\"round\">\n";
-  for (std::size_t e = 0; e < ne; ++e) {
-    const Element& el = m.elements[e];
-    const int nc = corner_count(el.type);
-    const bool ev = e < env.evaluated.size() && env.evaluated[e];
-    const double index = ev && env.ratio[e] > 0.0 ? 1.0 / env.ratio[e] : 0.0;  // 0 when it never fails
-    const std::string fill = !ev ? kNoStrength : index > 1.0 ? kFailed : colour(index);
-    s << "<polygon fill=\"" << fill << "\" points=\"";
-    for (int i = 0; i < nc; ++i) s << f2(X(m.nodes(0, el.nodes[i]))) << "," << f2(Y(m.nodes(1, el.nodes[i]))) << " ";
-    s << "\"/>\n";
-  }
-  s << "</g>\n<polygon fill=\"none\" stroke=\"black\" stroke-width=\"0.8\" vector-effect=\"non-scaling-stroke\" points=\"";
-  for (const auto& p : model.outer) s << f2(X(p.x())) << "," << f2(Y(p.y())) << " ";
-  s << "\"/>\n";
-  for (const auto& w : model.webs)
-    s << "<line x1=\"" << f2(X(w[0].x())) << "\" y1=\"" << f2(Y(w[0].y())) << "\" x2=\"" << f2(X(w[1].x())) << "\" y2=\""
-      << f2(Y(w[1].y())) << "\" stroke=\"black\" stroke-width=\"0.5\" stroke-dasharray=\"3,2\" vector-effect=\"non-scaling-stroke\"/>\n";
-  s << "</g>\n<clipPath id=\"detail\"><rect x=\"" << f2(X(d0.x())) << "\" y=\"" << f2(Y(d0.y() + 2 * half)) << "\" width=\""
-    << f2(2 * half * scale) << "\" height=\"" << f2(2 * half * scale) << "\"/></clipPath>\n</defs>\n";
-  s << "<use xlink:href=\"#sec\"/>\n";
-  // Critical point: circle and cross in the full view, window of the detail.
-  auto mark = [&](double x, double y, double r, double w) {
-    return fmt::format("<circle cx=\"{0}\" cy=\"{1}\" r=\"{2}\" fill=\"none\" stroke=\"black\" stroke-width=\"{3}\"/>"
-                       "<path d=\"M {4} {1} L {5} {1} M {0} {6} L {0} {7}\" stroke=\"black\" stroke-width=\"{3}\"/>\n",
-                       f2(x), f2(y), f2(r), f2(w), f2(x - 1.6 * r), f2(x + 1.6 * r), f2(y - 1.6 * r), f2(y + 1.6 * r));
-  };
-  if (has_critical) {
-    s << mark(X(cp.x()), Y(cp.y()), 9.0, 2.0);
-    s << "<rect x=\"" << f2(X(d0.x())) << "\" y=\"" << f2(Y(d0.y() + 2 * half)) << "\" width=\"" << f2(2 * half * scale)
-      << "\" height=\"" << f2(2 * half * scale) << "\" fill=\"none\" stroke=\"#444\" stroke-dasharray=\"4,3\"/>\n";
-  }
+// Fill of element e: failure index 1/R on a fixed scale 0..1 (red: at failure); failed elements
+// (R < 1) in one colour of their own, so that a single hot spot does not wash out the rest of the
+// picture; grey where the material has no strengths.
+std::string element_fill(const StrengthEnvelope& env, std::size_t e) {
+  const bool ev = e < env.evaluated.size() && env.evaluated[e];
+  const double index = ev && env.ratio[e] > 0.0 ? 1.0 / env.ratio[e] : 0.0;  // 0 when it never fails
+  return !ev ? kNoStrength : index > 1.0 ? kFailed : colour(index);
+}
 
-  // Colour bar 0..1, then the failed and the no-strength swatches.
-  const double bw = 300.0, bx = W - margin - bw - 250.0;
-  const double bar_y = below - 18.0;
-  for (int i = 0; i < 100; ++i)
-    s << "<rect x=\"" << f2(bx + bw * i / 100.0) << "\" y=\"" << f2(bar_y) << "\" width=\"" << f2(bw / 100.0 + 0.4)
-      << "\" height=\"12\" fill=\"" << colour((i + 0.5) / 100.0) << "\"/>\n";
-  for (int i = 0; i <= 4; ++i)
-    s << "<text x=\"" << f2(bx + bw * i / 4.0) << "\" y=\"" << f2(bar_y + 26) << "\" text-anchor=\"middle\" font-size=\"11\">"
-      << fmt::format("{:g}", i / 4.0) << "</text>\n";
-  s << "<text x=\"" << f2(bx - 8) << "\" y=\"" << f2(bar_y + 10) << "\" text-anchor=\"end\" font-size=\"12\">1/R</text>\n";
-  s << "<rect x=\"" << f2(bx + bw + 16) << "\" y=\"" << f2(bar_y) << "\" width=\"22\" height=\"12\" fill=\"" << kFailed
-    << "\"/><text x=\"" << f2(bx + bw + 44) << "\" y=\"" << f2(bar_y + 10) << "\" font-size=\"12\">failed (R &lt; 1): "
-    << failed << "</text>\n";
-  s << "<rect x=\"" << f2(bx + bw + 16) << "\" y=\"" << f2(bar_y + 16) << "\" width=\"22\" height=\"12\" fill=\""
-    << kNoStrength << "\"/><text x=\"" << f2(bx + bw + 44) << "\" y=\"" << f2(bar_y + 26)
-    << "\" font-size=\"12\">no strengths</text>\n";
+// The coloured section (mesh, outline, webs: thin lines stay thin in the detail), defined once and
+// used twice, and the clip of the detail window.
+void define_section(Svg& svg, const SectionModel& model, const StrengthEnvelope& env, const Layout& l,
+                    const StrengthSvgOptions& opt) {
+  svg.defs_begin();
+  svg.group_begin({.id = "sec"});
+  detail::draw_elements(svg, model.mesh, l.f, [&](std::size_t e) { return element_fill(env, e); }, opt.draw_mesh ? 0.12 : 0.0, 0.5);
+  detail::draw_outline(svg, model, l.f, 0.8, true);
+  detail::draw_webs(svg, model, l.f, 0.5, true);
+  svg.group_end();
+  svg.clip_rect("detail", l.wx(), l.wy(), l.wside(), l.wside());
+  svg.defs_end();
+}
 
-  // Text: each criterion's smallest ratio and where.
-  double ly = below + 30.0;
-  s << "<text x=\"" << margin << "\" y=\"" << f2(ly) << "\" font-weight=\"bold\">smallest strength ratio R per criterion</text>\n";
+// The critical point: a circle and a cross.
+void mark(Svg& svg, double x, double y, double r) {
+  svg.circle(x, y, r, Paint{.stroke = "#000", .stroke_width = 2});
+  svg.cross(x, y, 1.6 * r, "#000", 2);
+}
+
+// Colour bar 0..1, then the failed (with their count) and the no-strength swatches.
+void draw_colour_bar(Svg& svg, const Layout& l, int failed) {
+  const double bw = 300.0, bx = l.W - l.f.margin - bw - 250.0;
+  const double y = l.below - 18.0;
+  for (int i = 0; i < 100; ++i) svg.rect(bx + bw * i / 100.0, y, bw / 100.0 + 0.4, 12, Paint{.fill = colour((i + 0.5) / 100.0)});
+  for (int i = 0; i <= 4; ++i) svg.text(bx + bw * i / 4.0, y + 26, fmt::format("{:g}", i / 4.0), 11, "middle");
+  svg.text(bx - 8, y + 10, "1/R", 12, "end");
+  svg.rect(bx + bw + 16, y, 22, 12, Paint{.fill = kFailed});
+  svg.text(bx + bw + 44, y + 10, fmt::format("failed (R < 1): {}", failed), 12);
+  svg.rect(bx + bw + 16, y + 16, 22, 12, Paint{.fill = kNoStrength});
+  svg.text(bx + bw + 44, y + 26, "no strengths", 12);
+}
+
+// Each criterion's smallest ratio and where; returns the last line's y [px].
+double draw_criteria(Svg& svg, const SectionModel& model, const SectionStrength& strength, const SectionStrengthRun& run,
+                     const Layout& l) {
+  const SectionMesh& m = model.mesh;
+  const double x = l.f.margin;
+  double ly = l.below + 30.0;
+  svg.text(x, ly, "smallest strength ratio R per criterion", TextStyle{.size = 13, .bold = true});
   const std::vector<LoadCaseStrength>& cases = run.cases;
   for (const SummaryCriterion& sc : summary_criteria()) {
     CriticalPoint best;
@@ -181,8 +174,7 @@ std::string strength_svg(const SectionModel& model, const SectionStrength& stren
                           m.materials[m.elements[best.element].material].name, best.element, 1e3 * best.x.x(),
                           1e3 * best.x.y(), cases.size() > 1 ? fmt::format(", load case {}", lc) : "");
     }
-    s << "<text x=\"" << margin << "\" y=\"" << f2(ly) << "\">" << sc.key << ": R = " << ratio_text(best.ratio)
-      << escape(where) << "</text>\n";
+    svg.text(x, ly, fmt::format("{}: R = {}{}", sc.key, ratio_text(best.ratio), where), 13);
   }
   std::vector<std::string> without;
   std::vector<char> used(m.materials.size(), 0);
@@ -190,63 +182,88 @@ std::string strength_svg(const SectionModel& model, const SectionStrength& stren
   for (std::size_t i = 0; i < m.materials.size(); ++i)
     if (used[i] && !strength.evaluated(static_cast<int>(i))) without.push_back(m.materials[i].name);
   if (!without.empty()) {
-    std::string list;
-    for (const auto& w : without) list += (list.empty() ? "" : ", ") + w;
     ly += 26.0;
-    s << "<text x=\"" << margin << "\" y=\"" << f2(ly) << "\">no strengths (grey, not evaluated): " << escape(list) << "</text>\n";
+    svg.text(x, ly, fmt::format("no strengths (grey, not evaluated): {}", fmt::join(without, ", ")), 13);
   }
-  // Per layer: the smallest ratio over the criteria and the load cases.
+  return ly;
+}
+
+// Per layer: the smallest ratio over the criteria and the load cases; then the loads of a single
+// case. Returns the last line's y [px].
+double draw_layers_and_loads(Svg& svg, const SectionStrength& strength, const SectionStrengthRun& run, const Layout& l,
+                             double ly) {
+  const double x = l.f.margin;
   ly += 26.0;
-  s << "<text x=\"" << margin << "\" y=\"" << f2(ly) << "\" font-weight=\"bold\">smallest R per layer</text>\n";
-  for (std::size_t l = 0; l < strength.layers().layers.size(); ++l) {
+  svg.text(x, ly, "smallest R per layer", TextStyle{.size = 13, .bold = true});
+  for (std::size_t i = 0; i < strength.layers().layers.size(); ++i) {
     CriticalPoint best;
     Criterion which = Criterion::MaxStress;
-    for (const LoadCaseStrength& c : cases)
+    for (const LoadCaseStrength& c : run.cases)
       for (int k = 0; k < kCriteria; ++k)
-        if (l < c.layers.size() && c.layers[l][k].ratio < best.ratio) best = c.layers[l][k], which = kAllCriteria[k];
+        if (i < c.layers.size() && c.layers[i][k].ratio < best.ratio) best = c.layers[i][k], which = kAllCriteria[k];
     if (best.element < 0) continue;  // not evaluated
     ly += 18.0;
-    s << "<text x=\"" << margin << "\" y=\"" << f2(ly) << "\">"
-      << escape(fmt::format("{}: R = {:.3g} ({})", strength.layers().layers[l].name, best.ratio, to_string(which)))
-      << "</text>\n";
+    svg.text(x, ly, fmt::format("{}: R = {:.3g} ({})", strength.layers().layers[i].name, best.ratio, to_string(which)), 13);
   }
-  if (cases.size() == 1) {
-    const Vector6d& L = cases[0].load.loads;
+  if (run.cases.size() == 1) {
+    const Vector6d& L = run.cases[0].load.loads;
     ly += 26.0;
-    s << "<text x=\"" << margin << "\" y=\"" << f2(ly) << "\">"
-      << fmt::format("loads F1 {:.4g} N, F2 {:.4g} N, F3 {:.4g} N, M1 {:.4g} N m, M2 {:.4g} N m, M3 {:.4g} N m", L(0), L(1),
-                     L(2), L(3), L(4), L(5))
-      << "</text>\n";
+    svg.text(x, ly,
+             fmt::format("loads F1 {:.4g} N, F2 {:.4g} N, F3 {:.4g} N, M1 {:.4g} N m, M2 {:.4g} N m, M3 {:.4g} N m", L(0), L(1),
+                         L(2), L(3), L(4), L(5)),
+             13);
   }
+  return ly;
+}
 
-  // Detail view around the critical point.
-  if (has_critical) {
-    const double ox = W - margin - detail_px, oy = below + 30.0;
-    const StrengthLayers::Layer& layer = strength.layers().layers[strength.layers().element_layer[env.critical.element]];
-    s << "<text x=\"" << f2(ox) << "\" y=\"" << f2(oy - 8) << "\" font-weight=\"bold\">"
-      << escape(fmt::format("critical point, x {:.0f}: {} R = {:.3g}, {}", k, to_string(env.criterion), env.critical.ratio,
-                            layer.name))
-      << "</text>\n";
-    s << "<g transform=\"translate(" << f2(ox) << "," << f2(oy) << ") scale(" << fmt::format("{:.4f}", k) << ") translate("
-      << f2(-X(d0.x())) << "," << f2(-Y(d0.y() + 2 * half)) << ")\"><g clip-path=\"url(#detail)\"><use xlink:href=\"#sec\"/>"
-      << "</g></g>\n";
-    s << mark(ox + (X(cp.x()) - X(d0.x())) * k, oy + (Y(cp.y()) - Y(d0.y() + 2 * half)) * k, 10.0, 2.0);
-    s << "<rect x=\"" << f2(ox) << "\" y=\"" << f2(oy) << "\" width=\"" << f2(detail_px) << "\" height=\"" << f2(detail_px)
-      << "\" fill=\"none\" stroke=\"#444\"/>\n";
-    const double bar = nice_ceil(2 * half / 4.0) / 2.0;
-    s << "<line x1=\"" << f2(ox) << "\" x2=\"" << f2(ox + bar * scale * k) << "\" y1=\"" << f2(oy + detail_px + 14) << "\" y2=\""
-      << f2(oy + detail_px + 14) << "\" stroke=\"black\" stroke-width=\"2\"/><text x=\"" << f2(ox + bar * scale * k + 8)
-      << "\" y=\"" << f2(oy + detail_px + 18) << "\">" << fmt::format("{:g} mm", bar * 1e3) << "</text>\n";
+// The detail view around the critical point, with its title, frame and scale bar.
+void draw_detail(Svg& svg, const SectionStrength& strength, const StrengthEnvelope& env, const Layout& l) {
+  const double ox = l.W - l.f.margin - l.detail_px, oy = l.below + 30.0;
+  const StrengthLayers::Layer& layer = strength.layers().layers[strength.layers().element_layer[env.critical.element]];
+  svg.text(ox, oy - 8,
+           fmt::format("critical point, x {:.0f}: {} R = {:.3g}, {}", l.k, to_string(env.criterion), env.critical.ratio, layer.name),
+           TextStyle{.size = 13, .bold = true});
+  detail::draw_enlarged(svg, {"sec"}, "detail", l.wx(), l.wy(), fmt::format("{:.4f}", l.k), ox, oy);
+  mark(svg, ox + (l.f.X(l.cp.x()) - l.wx()) * l.k, oy + (l.f.Y(l.cp.y()) - l.wy()) * l.k, 10.0);
+  svg.rect(ox, oy, l.detail_px, l.detail_px, Paint{.stroke = "#444"});
+  const double bar = nice_ceil(2 * l.half / 4.0) / 2.0;
+  detail::scale_bar(svg, ox, oy + l.detail_px + 14, bar * l.f.scale * l.k, fmt::format("{:g} mm", bar * 1e3));
+}
+
+}  // namespace
+
+std::string strength_svg(const SectionModel& model, const SectionStrength& strength, const SectionStrengthRun& run,
+                         const StrengthSvgOptions& opt) {
+  const StrengthEnvelope& env = run.envelope;
+  const Layout l = layout(model, strength, env, opt);
+  int failed = 0;
+  for (std::size_t e = 0; e < model.mesh.elements.size() && e < env.ratio.size(); ++e) failed += env.evaluated[e] && env.ratio[e] < 1.0;
+
+  Svg svg(l.W, l.H);
+  svg.text(l.f.margin, 24,
+           fmt::format("{}: worst failure index 1/R over the criteria and {} load case{}", model.mesh.name, run.cases.size(),
+                       run.cases.size() == 1 ? "" : "s"),
+           TextStyle{.size = 16, .bold = true});
+  svg.text(l.f.margin, 42,
+           "R: strength ratio, the factor on the load case at first failure; 1/R is the failure index that grows in "
+           "proportion to the load for every criterion",
+           12);
+  define_section(svg, model, env, l, opt);
+  svg.use("sec");
+  if (l.has_critical) {
+    mark(svg, l.f.X(l.cp.x()), l.f.Y(l.cp.y()), 9.0);
+    svg.rect(l.wx(), l.wy(), l.wside(), l.wside(), Paint{.stroke = "#444", .dash = "4,3"});
   }
-  s << "</svg>\n";
-  return s.str();
+  draw_colour_bar(svg, l, failed);
+  const double ly = draw_criteria(svg, model, strength, run, l);
+  draw_layers_and_loads(svg, strength, run, l, ly);
+  if (l.has_critical) draw_detail(svg, strength, env, l);
+  return svg.str();
 }
 
 void write_strength_svg(const std::string& path, const SectionModel& model, const SectionStrength& strength,
                         const SectionStrengthRun& run, const StrengthSvgOptions& options) {
-  std::ofstream f(path);
-  if (!f) throw InputError(path, "svg", "cannot be written");
-  f << strength_svg(model, strength, run, options);
+  write_text_file(path, strength_svg(model, strength, run, options));
 }
 
 std::string spanwise_strength_svg(std::span<const StationStrength> stations, const std::string& title) {

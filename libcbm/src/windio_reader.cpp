@@ -7,6 +7,7 @@
 // v1p0_v2p0.py: section_offset_x = pitch_axis * chord [m], twist and rotation in deg,
 // offset_y_ref_axis, elastic_properties_mb.stiffness_matrix, hub cone_angle in deg).
 #include "windio_reader.hpp"
+#include "cbm/core/constants.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -73,7 +74,7 @@ ArcBound arc_bound(const YamlCtx& ctx, const YAML::Node& n, const std::string& p
 
 Placement placement(const YamlCtx& ctx, const YAML::Node& n, const std::string& path, Version version) {
   Placement p;
-  const double deg = version == Version::V2 ? std::numbers::pi / 180.0 : 1.0;  // rotation to rad
+  const double deg = version == Version::V2 ? kDeg : 1.0;  // rotation to rad
   p.start = arc_bound(ctx, n["start_nd_arc"], path + ".start_nd_arc");
   p.end = arc_bound(ctx, n["end_nd_arc"], path + ".end_nd_arc");
   p.width = grid_value(ctx, n["width"], path + ".width");
@@ -160,7 +161,7 @@ BladeSpec parse_windio_blade(const YAML::Node& root, const std::string& source, 
   w.chord = table(ctx, shape, "chord", sp);
   w.twist_rad = table(ctx, shape, "twist", sp);
   if (version == Version::V2) {
-    for (double& t : w.twist_rad.values) t *= std::numbers::pi / 180.0;
+    for (double& t : w.twist_rad.values) t *= kDeg;
     // section_offset_x [m] on its own grid: as x/c on the union with the chord grid.
     const Table off = table(ctx, shape, "section_offset_x", sp);
     w.pitch_axis.grid = off.grid;
@@ -227,7 +228,7 @@ BladeSpec parse_windio_blade(const YAML::Node& root, const std::string& source, 
     h.radius = 0.5 * ctx.number(hub["diameter"], "components.hub.diameter");
     if (hub["cone_angle"]) {
       const double c = ctx.number(hub["cone_angle"], "components.hub.cone_angle");
-      h.cone_deg = version == Version::V2 ? c : c * 180.0 / std::numbers::pi;
+      h.cone_deg = version == Version::V2 ? c : c * kRadToDeg;
       h.cone_given = true;
     }
     out.hub = h;

@@ -22,6 +22,7 @@
 
 #include "cbm/cbm/geometry.hpp"
 #include "windio_reader.hpp"
+#include "cbm/core/constants.hpp"
 
 namespace cbm::section::detail {
 namespace {
@@ -58,7 +59,7 @@ struct AirfoilArc {
     arc = std::clamp(arc, 0.0, 1.0);
     std::size_t i = static_cast<std::size_t>(std::upper_bound(a.begin(), a.end(), arc) - a.begin());
     i = std::clamp<std::size_t>(i, 1, a.size() - 1);
-    const double w = (arc - a[i - 1]) / std::max(a[i] - a[i - 1], 1e-300);
+    const double w = (arc - a[i - 1]) / std::max(a[i] - a[i - 1], kTinyPositive);
     return (1 - w) * pts[i - 1] + w * pts[i];
   }
   /// Arc where the plane {p : n . p = c} (normalised coordinates) crosses the given side, or NaN.
@@ -86,7 +87,7 @@ struct ArcToS {
   }
   double operator()(double a) const {
     const Vector2d q = arc.at(a);
-    const double t = outer.twist_deg * std::numbers::pi / 180.0;
+    const double t = outer.twist_deg * kDeg;
     const Vector2d p((outer.pitch_axis - q.x()) * outer.chord, q.y() * outer.chord);
     const Vector2d x(std::cos(t) * p.x() - std::sin(t) * p.y(), std::sin(t) * p.x() + std::cos(t) * p.y());
     double s = curve.project(x);
@@ -201,7 +202,7 @@ private:
 
 double thickness_at(const WindioLayer& l, double r) { return l.thickness ? l.thickness.at(r) : l.n_plies.at(r) * l.ply_t; }
 bool thickness_covers(const WindioLayer& l, double r) { return l.thickness ? l.thickness.covers(r) : l.n_plies.covers(r); }
-double orientation_deg(const WindioLayer& l, double r) { return l.orientation ? l.orientation.at(r) * 180.0 / std::numbers::pi : 0.0; }
+double orientation_deg(const WindioLayer& l, double r) { return l.orientation ? l.orientation.at(r) * kRadToDeg : 0.0; }
 
 }  // namespace
 
@@ -216,7 +217,7 @@ SectionSpec windio_station(const YamlCtx& ctx, const WindioBlade& b, double r, i
   s.outer.kind = OuterKind::Airfoil;
   s.outer.chord = b.chord.at(r);
   const double twist = b.twist_rad.at(r);
-  s.outer.twist_deg = twist * 180.0 / std::numbers::pi;
+  s.outer.twist_deg = twist * kRadToDeg;
   s.outer.pitch_axis = b.pitch_axis.at(r);
   s.outer.airfoil = station_airfoil(ctx, b.airfoil_positions, b.airfoils, r);
   const AirfoilArc arc(s.outer.airfoil, s.outer.chord);

@@ -3,12 +3,7 @@
 namespace cbm::section::detail {
 
 YAML::Node load_yaml(const std::string& text, const std::string& source) {
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(source, "line " + std::to_string(e.mark.line + 1) + ", column " + std::to_string(e.mark.column + 1),
-                     "malformed YAML: " + e.msg);
-  }
+  return parse_strict_yaml(StrictYaml(source, nullptr), text);
 }
 
 }  // namespace cbm::section::detail

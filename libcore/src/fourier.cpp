@@ -57,6 +57,33 @@ Eigen::RowVectorXd FourierBasis::basis_at(double p) const {
   return b;
 }
 
+Eigen::MatrixXd FourierBasis::coefficients(const Eigen::MatrixXd& samples) const {
+  const Eigen::Index M = samples.cols();
+  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(samples.rows(), size());
+  for (Eigen::Index j = 0; j < M; ++j) {
+    const Eigen::RowVectorXd b = basis_at(2.0 * std::numbers::pi * static_cast<double>(j) / static_cast<double>(M));
+    for (int i = 0; i < size(); ++i)
+      c.col(i) += samples.col(j) * b(i) * (i == 0 ? 1.0 : 2.0) / static_cast<double>(M);
+  }
+  return c;
+}
+
+Harmonics harmonics_of(const std::vector<double>& v, int nmax) {
+  const int K = static_cast<int>(v.size());
+  Harmonics h;
+  h.cos.assign(static_cast<std::size_t>(nmax + 1), 0.0);
+  h.sin.assign(static_cast<std::size_t>(nmax + 1), 0.0);
+  for (int k = 0; k < K; ++k) {
+    const double p = 2.0 * std::numbers::pi * k / K;
+    for (int n = 0; n <= nmax; ++n) {
+      const double w = n == 0 ? 1.0 / K : 2.0 / K;
+      h.cos[static_cast<std::size_t>(n)] += w * v[static_cast<std::size_t>(k)] * std::cos(n * p);
+      h.sin[static_cast<std::size_t>(n)] += w * v[static_cast<std::size_t>(k)] * std::sin(n * p);
+    }
+  }
+  return h;
+}
+
 int sample_count(int h, int multiple) {
   const int m = std::max(1, multiple);
   int n = std::max(3 * h + 1, 1);

@@ -11,11 +11,16 @@ std::ofstream open_output(const std::filesystem::path& path) {
   return f;
 }
 
+void close_output(std::ofstream& f, const std::filesystem::path& path) {
+  f.flush();
+  if (!f) throw InputError(path.string(), "output", "write failed");
+  f.close();
+}
+
 void write_text_file(const std::filesystem::path& path, const std::string& text) {
   std::ofstream f = open_output(path);
   f << text;
-  f.flush();
-  if (!f) throw InputError(path.string(), "output", "write failed");
+  close_output(f, path);
 }
 
 }  // namespace cbm

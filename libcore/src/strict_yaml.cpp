@@ -1,8 +1,9 @@
-// Strict rotor-file YAML access (see rotor_yaml.hpp).
+// Strict YAML access (cbm/core/strict_yaml.hpp).
 #include "cbm/core/strict_yaml.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include <fmt/format.h>
 
@@ -30,22 +31,39 @@ std::size_t distance(const std::string& a, const std::string& b) {
   return d[n][m];
 }
 
-void check_unique_keys(const YAML::Node& n, const StrictYaml& ctx) {
+// Walks the document as the readers will (aliases expanded): a key given twice in one mapping is an
+// error, and so is a document of more than kMaxYamlNodes nodes. `visited` counts the nodes; `path`
+// is the key path of n ("" at the top).
+void check_unique_keys(const YAML::Node& n, const StrictYaml& ctx, std::size_t& visited, const std::string& path) {
+  if (++visited > kMaxYamlNodes)
+    ctx.fail("", fmt::format("more than {} YAML nodes once its aliases are expanded (nested aliases?): refused",
+                             kMaxYamlNodes));
   if (n.IsMap()) {
     std::map<std::string, YAML::Mark> seen;
     for (const auto& kv : n) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("<non-scalar key>");
       if (kv.first.IsScalar()) {
-        const auto [it, fresh] = seen.emplace(kv.first.Scalar(), kv.first.Mark());
+        const auto [it, fresh] = seen.emplace(key, kv.first.Mark());
         if (!fresh)
           ctx.fail(fmt::format("line {}", kv.first.Mark().line + 1),
-                   fmt::format("key '{}' given twice in one mapping (first on line {}); YAML keys must be unique",
-                               kv.first.Scalar(), it->second.line + 1));
+                   fmt::format("key '{}' given twice in one mapping (first on line {}{}); YAML keys must be unique", key,
+                               it->second.line + 1, path.empty() ? "" : ", in '" + path + "'"));
       }
-      check_unique_keys(kv.second, ctx);
+      check_unique_keys(kv.second, ctx, visited, path.empty() ? key : path + "." + key);
     }
   } else if (n.IsSequence()) {
-    for (const auto& e : n) check_unique_keys(e, ctx);
+    for (std::size_t i = 0; i < n.size(); ++i) check_unique_keys(n[i], ctx, visited, fmt::format("{}[{}]", path, i));
   }
+}
+
+void check_document(const YAML::Node& doc, const StrictYaml& ctx) {
+  if (!doc.IsMap()) ctx.fail("", "expected a YAML mapping");
+  std::size_t visited = 0;
+  check_unique_keys(doc, ctx, visited, "");
+}
+
+[[noreturn]] void too_large(const StrictYaml& ctx, std::uintmax_t bytes) {
+  ctx.fail("", fmt::format("{} bytes, more than the {} MiB a YAML input may have", bytes, kMaxYamlBytes >> 20));
 }
 
 }  // namespace
@@ -113,6 +131,23 @@ std::string StrictYaml::text(const YAML::Node& n, const std::string& path) const
   return n.Scalar();
 }
 
+void StrictYaml::warn_unknown_key(const YAML::Node& key, const std::string& path, const std::string& nearest) const {
+  warn(fmt::format("unknown key '{}'{} (ignored{})", path, line_of(key),
+                   nearest.empty() ? std::string() : fmt::format("; did you mean '{}'?", nearest)));
+}
+
+std::string nearest_key(const std::string& key, const std::set<std::string>& known) {
+  std::string best;
+  std::size_t best_d = 0;
+  for (const std::string& k : known) {
+    const std::size_t d = distance(key, k);
+    if (best.empty() || d < best_d) best = k, best_d = d;
+  }
+  // Up to two edits, and fewer than a third of the key: a near miss, not another word.
+  const bool close = !best.empty() && best_d <= 2 && 3 * best_d < std::max<std::size_t>(key.size(), 3);
+  return close ? best : std::string();
+}
+
 void KeySchema::add(const std::string& level, std::initializer_list<const char*> keys) {
   for (const char* k : keys) keys_[level].insert(k);
 }
@@ -132,16 +167,7 @@ void KeySchema::check_map(const YAML::Node& n, const std::string& level, const s
     const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("<non-scalar key>");
     const std::string path = shown.empty() ? key : shown + "." + key;
     if (!known->second.count(key)) {
-      std::string best;
-      std::size_t best_d = 0;
-      for (const std::string& k : known->second) {
-        const std::size_t d = distance(key, k);
-        if (best.empty() || d < best_d) best = k, best_d = d;
-      }
-      // Up to two edits, and fewer than a third of the key: a near miss, not another word.
-      const bool close = !best.empty() && best_d <= 2 && 3 * best_d < std::max<std::size_t>(key.size(), 3);
-      ctx.warn(fmt::format("unknown key '{}'{} (ignored{})", path, line_of(kv.first),
-                           close ? fmt::format("; did you mean '{}'?", best) : std::string()));
+      ctx.warn_unknown_key(kv.first, path, nearest_key(key, known->second));
       continue;
     }
     const std::string child = level.empty() ? key : level + "." + key;
@@ -154,6 +180,10 @@ void KeySchema::check_map(const YAML::Node& n, const std::string& level, const s
 }
 
 YAML::Node load_strict_yaml(const StrictYaml& ctx) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(ctx.file(), ec)) ctx.fail("", "is a directory, not a YAML file");
+  const std::uintmax_t bytes = std::filesystem::file_size(ctx.file(), ec);
+  if (!ec && bytes > kMaxYamlBytes) too_large(ctx, bytes);
   YAML::Node doc;
   try {
     doc = YAML::LoadFile(ctx.file());
@@ -162,20 +192,19 @@ YAML::Node load_strict_yaml(const StrictYaml& ctx) {
   } catch (const YAML::ParserException& e) {
     ctx.fail(fmt::format("line {}", e.mark.line + 1), e.msg);
   }
-  if (!doc.IsMap()) ctx.fail("", "expected a YAML mapping");
-  check_unique_keys(doc, ctx);
+  check_document(doc, ctx);
   return doc;
 }
 
 YAML::Node parse_strict_yaml(const StrictYaml& ctx, const std::string& text) {
+  if (text.size() > kMaxYamlBytes) too_large(ctx, text.size());
   YAML::Node doc;
   try {
     doc = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     ctx.fail(fmt::format("line {}", e.mark.line + 1), e.msg);
   }
-  if (!doc.IsMap()) ctx.fail("", "expected a YAML mapping");
-  check_unique_keys(doc, ctx);
+  check_document(doc, ctx);
   return doc;
 }
 

@@ -6,6 +6,7 @@
 
 #include "cbm/dyn/fanplot.hpp"
 #include "cbm/error.hpp"
+#include "cbm/output_file.hpp"
 
 namespace cbm::dyn {
 
@@ -45,14 +46,11 @@ std::string fanplot_json(const FanPlot& fp, int indent) {
 }
 
 void write_fanplot_json(const FanPlot& fp, const std::filesystem::path& file) {
-  std::ofstream out(file);
-  if (!out) throw InputError(file.string(), "", "cannot write the file");
-  out << fanplot_json(fp) << "\n";
+  write_text_file(file, fanplot_json(fp) + "\n");
 }
 
 void write_fanplot_csv(const FanPlot& fp, const std::filesystem::path& file) {
-  std::ofstream out(file);
-  if (!out) throw InputError(file.string(), "", "cannot write the file");
+  std::ofstream out = open_output(file);
   out << "speed_rpm";
   for (const auto& m : fp.modes) {
     out << fmt::format(",{0}{1}_hz,{0}{1}_per_rev,{0}{1}_damping", to_string(m.kind), m.order);
@@ -69,6 +67,7 @@ void write_fanplot_csv(const FanPlot& fp, const std::filesystem::path& file) {
     }
     out << "\n";
   }
+  close_output(out, file);
 }
 
 }  // namespace cbm::dyn

@@ -13,17 +13,12 @@
 #include <nlohmann/json.hpp>
 
 #include "cbm/error.hpp"
+#include "cbm/output_file.hpp"
 #include "cbm/core/svg.hpp"
 #include "mode_kind.hpp"
 
 namespace cbm::dyn {
 namespace {
-
-std::ofstream open(const std::filesystem::path& file) {
-  std::ofstream out(file);
-  if (!out) throw InputError(file.string(), "", "cannot write the file");
-  return out;
-}
 
 /// Smallest 1, 2, 2.5 or 5 times a power of ten at or above v > 0 (an axis limit with ticks on it).
 double nice_ceil(double v) {
@@ -67,13 +62,11 @@ std::string modes_json(const Modes& modes, int indent) {
 }
 
 void write_modes_json(const Modes& modes, const std::filesystem::path& file) {
-  auto out = open(file);
-  out << modes_json(modes) << "\n";
-  if (!out) throw InputError(file.string(), "", "write failed");
+  write_text_file(file, modes_json(modes) + "\n");
 }
 
 void write_modes_csv(const BeamSystem&, const Modes& modes, const std::filesystem::path& file) {
-  auto out = open(file);
+  std::ofstream out = open_output(file);
   out << "mode,kind,order,frequency_hz,per_rev,damping_ratio,flap_motion,lag_motion,torsion_motion,axial_motion,"
          "flap_energy,lag_energy,torsion_energy,axial_energy\n";
   for (std::size_t i = 0; i < modes.modes.size(); ++i) {
@@ -84,10 +77,11 @@ void write_modes_csv(const BeamSystem&, const Modes& modes, const std::filesyste
       for (double v : *sh) out << fmt::format(",{:.4f}", v);
     out << "\n";
   }
+  close_output(out, file);
 }
 
 void write_mode_shapes_csv(const BeamSystem& sys, const Modes& modes, const std::filesystem::path& file) {
-  auto out = open(file);
+  std::ofstream out = open_output(file);
   out << "s_m";
   for (std::size_t i = 0; i < modes.modes.size(); ++i)
     out << fmt::format(",m{0}_axial_u1,m{0}_lag_u2,m{0}_flap_u3,m{0}_torsion_th1,m{0}_th2,m{0}_th3", i + 1);
@@ -100,6 +94,7 @@ void write_mode_shapes_csv(const BeamSystem& sys, const Modes& modes, const std:
       for (int c = 0; c < 6; ++c) out << fmt::format(",{:.8g}", s(n, c));
     out << "\n";
   }
+  close_output(out, file);
 }
 
 void write_mode_shapes_svg(const BeamSystem& sys, const Modes& modes, const std::string& title,
@@ -179,8 +174,7 @@ void write_mode_shapes_svg(const BeamSystem& sys, const Modes& modes, const std:
   }
   svg.line(lx, ly - 4, lx + 24, ly - 4, detail::kind_colour(ModeKind::Torsion), 2.5);
   svg.text(lx + 30, ly, "torsion θ1 (lower panels, own axis)", 12);
-  auto out = open(file);
-  out << svg.str();
+  write_text_file(file, svg.str());
 }
 
 }  // namespace cbm::dyn

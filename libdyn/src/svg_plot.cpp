@@ -17,6 +17,7 @@
 
 #include "cbm/dyn/fanplot.hpp"
 #include "cbm/error.hpp"
+#include "cbm/output_file.hpp"
 #include "cbm/core/svg.hpp"
 #include "mode_kind.hpp"
 
@@ -172,9 +173,7 @@ void write_fanplot_svg(const FanPlot& fp, const std::filesystem::path& file) {
     svg.text(lx + 145, ly, fmt::format("{:.2f} Hz", m.frequency_hz[nom]), num);
     svg.text(lx + 215, ly, fmt::format("{:.3f}/rev", m.per_rev[nom]), num);
   }
-  std::ofstream out(file);
-  if (!out) throw InputError(file.string(), "", "cannot write the file");
-  out << svg.str();
+  write_text_file(file, svg.str());
 }
 
 }  // namespace cbm::dyn

@@ -8,14 +8,18 @@
 
 #include <fmt/format.h>
 
-#include "svg.hpp"
+#include "cbm/core/svg.hpp"
+#include "cbm/output_file.hpp"
 
 namespace cbm::mc {
 namespace {
 
 namespace fs = std::filesystem;
-using detail::Box;
-using detail::Svg;
+using plot::AxesStyle;
+using plot::Paint;
+using plot::Svg;
+using plot::TextStyle;
+using Box = plot::Axes;
 
 const char* kind_colour(const std::string& label) {
   if (label.rfind("flap", 0) == 0) return "#1f77b4";
@@ -85,7 +89,7 @@ void histograms(const Summary& s, const std::vector<Key>& keys, const std::strin
   const int cols = 4, rows = static_cast<int>((keys.size() + cols - 1) / cols);
   const double pw = 300, ph = 220;
   Svg svg(cols * pw + 20, rows * ph + 60);
-  svg.text(20, 26, title, 16, "start", "#000", 0, true);
+  svg.text(20, 26, title, TextStyle{.size = 16, .bold = true});
   svg.text(20, 44, fmt::format("{} samples; bars: counts; curve: normal density of the same mean and SD; dashed: mean, "
                                "mean +- 2 SD; left out: outputs the draws do not move, mode labels in < 90 % of the samples",
                                s.samples),
@@ -97,7 +101,7 @@ void histograms(const Summary& s, const std::vector<Key>& keys, const std::strin
     for (double& x : v) x *= keys[i].scale;
     const auto [mn, mx] = std::minmax_element(v.begin(), v.end());
     const int bins = std::clamp(static_cast<int>(std::ceil(std::sqrt(static_cast<double>(v.size())))), 5, 40);
-    const auto [lo, hi] = detail::padded(*mn, *mx, 0.02);
+    const auto [lo, hi] = plot::padded(*mn, *mx, 0.02);
     std::vector<int> count(bins, 0);
     for (double x : v) count[std::clamp(static_cast<int>((x - lo) / (hi - lo) * bins), 0, bins - 1)]++;
     const double mean = o.mean * keys[i].scale, sd = o.sd * keys[i].scale;
@@ -106,11 +110,11 @@ void histograms(const Summary& s, const std::vector<Key>& keys, const std::strin
     if (sd > 0) ymax = std::max(ymax, v.size() * bw / (sd * std::sqrt(2 * std::numbers::pi)));
     const double xlo = std::min(lo, mean - 2.2 * sd), xhi = std::max(hi, mean + 2.2 * sd);
     const Box b{ox + 55, oy + 34, pw - 75, ph - 85, xlo, xhi, 0.0, ymax * 1.1};
-    svg.text(ox + 55, oy + 12, keys[i].title, 12, "start", "#000", 0, true);
-    svg.axes(b, keys[i].unit, "samples", 4, 4);
+    svg.text(ox + 55, oy + 12, keys[i].title, TextStyle{.size = 12, .bold = true});
+    svg.axes(b, keys[i].unit, "samples", AxesStyle::compact(4, 4));
     for (int k = 0; k < bins; ++k)
       svg.rect(b.px(lo + k * bw), b.py(count[k]), b.px(lo + (k + 1) * bw) - b.px(lo + k * bw), b.py(0) - b.py(count[k]),
-               "#9ecae1", "#3182bd");
+               Paint{.fill = "#9ecae1", .stroke = "#3182bd"});
     if (sd > 0) {
       std::vector<std::pair<double, double>> pdf;
       for (int k = 0; k <= 80; ++k) {
@@ -122,19 +126,19 @@ void histograms(const Summary& s, const std::vector<Key>& keys, const std::strin
     for (double x : {mean - 2 * sd, mean, mean + 2 * sd}) svg.line(b.px(x), b.y0, b.px(x), b.y0 + b.h, "#444", 1, "4,3");
     svg.text(b.x0, b.y0 - 6, stats_line(o, keys[i]), 10, "start", "#333");
   }
-  svg.save(file.string());
+  write_text_file(file, svg.str());
 }
 
 void convergence(const Summary& s, const std::vector<Key>& keys, const std::string& title, const fs::path& file) {
   const double W = 1000, H = 560;
   Svg svg(W, H);
-  svg.text(20, 26, title, 16, "start", "#000", 0, true);
+  svg.text(20, 26, title, TextStyle{.size = 16, .bold = true});
   svg.text(20, 44, "standard deviation of the first k samples over that of all samples; grey: 1 +- 2/sqrt(2(k-1)), the "
                    "spread of an SD estimate from k normal samples",
            11, "start", "#444");
   const double n = std::max(2, s.samples);
   const Box b{80, 70, W - 330, H - 130, 2, n, 0.5, 1.5};
-  svg.axes(b, "samples k", "SD(k) / SD(n)", 8, 5);
+  svg.axes(b, "samples k", "SD(k) / SD(n)", AxesStyle::compact(8, 5));
   svg.clip_begin(b);
   std::vector<std::pair<double, double>> up, dn;
   for (int k = 2; k <= static_cast<int>(n); k += std::max(1, static_cast<int>(n) / 300)) {
@@ -144,7 +148,7 @@ void convergence(const Summary& s, const std::vector<Key>& keys, const std::stri
   }
   std::vector<std::pair<double, double>> band = up;
   band.insert(band.end(), dn.rbegin(), dn.rend());
-  svg.polygon(band, "#bbb", 0.35);
+  svg.polygon(band, Paint{.fill = "#bbb", .fill_opacity = 0.35});
   const char* colours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2",
                            "#7f7f7f", "#bcbd22", "#17becf", "#393b79", "#637939", "#8c6d31", "#843c39"};
   std::size_t c = 0;
@@ -167,7 +171,7 @@ void convergence(const Summary& s, const std::vector<Key>& keys, const std::stri
     svg.line(W - 235, y - 4, W - 215, y - 4, legend[i].second, 2);
     svg.text(W - 210, y, legend[i].first, 11);
   }
-  svg.save(file.string());
+  write_text_file(file, svg.str());
 }
 
 void fanplot_bands(const Summary& s, const Baseline& b, const fs::path& file) {
@@ -194,8 +198,7 @@ void fanplot_bands(const Summary& s, const Baseline& b, const fs::path& file) {
     }
   const double W = 1000, H = 640;
   Svg svg(W, H);
-  svg.text(20, 26, fmt::format("{}: fan plot, mean and +-2 sigma over {} samples", b.rotor.name, s.samples), 16, "start",
-           "#000", 0, true);
+  svg.text(20, 26, fmt::format("{}: fan plot, mean and +-2 sigma over {} samples", b.rotor.name, s.samples), TextStyle{.size = 16, .bold = true});
   svg.text(20, 44, "in vacuo, with Coriolis, nonlinear steady state; bands: mean +- 2 SD per speed; dashed: 1P, 2P, ...; "
                    "modes with that label in >= 90 % of the samples",
            11, "start", "#444");
@@ -206,7 +209,7 @@ void fanplot_bands(const Summary& s, const Baseline& b, const fs::path& file) {
                    "follow different branches and a band spans both",
            11, "start", "#444");
   const Box box{80, 72, W - 300, H - 132, 0.0, rmax * 1.02, 0.0, fmax * 1.08};
-  svg.axes(box, "rotor speed [rpm]", "frequency [Hz]", 8, 6);
+  svg.axes(box, "rotor speed [rpm]", "frequency [Hz]", AxesStyle::compact(8, 6));
   svg.clip_begin(box);
   // kP lines that are still inside the plot at the nominal speed, labelled where they leave it.
   const double nominal = b.rotor.nominal_rpm;
@@ -224,7 +227,7 @@ void fanplot_bands(const Summary& s, const Baseline& b, const fs::path& file) {
     for (const auto& [r, o] : pts) mean.emplace_back(box.px(r), box.py(o->mean));
     for (const auto& [r, o] : pts) band.emplace_back(box.px(r), box.py(o->mean + 2 * o->sd));
     for (auto it = pts.rbegin(); it != pts.rend(); ++it) band.emplace_back(box.px(it->first), box.py(it->second->mean - 2 * it->second->sd));
-    svg.polygon(band, kind_colour(l), 0.25);
+    svg.polygon(band, Paint{.fill = kind_colour(l), .fill_opacity = 0.25});
     svg.polyline(mean, kind_colour(l), 1.6);
   }
   svg.clip_end();
@@ -233,14 +236,14 @@ void fanplot_bands(const Summary& s, const Baseline& b, const fs::path& file) {
            right ? "end" : "start", "#444");
   // Legend with the per-rev value at nominal: mean and 2 sigma.
   double y = 88;
-  svg.text(W - 205, y, "mode: per rev at nominal", 11, "start", "#000", 0, true);
+  svg.text(W - 205, y, "mode: per rev at nominal", TextStyle{.size = 11, .bold = true});
   for (const std::string& l : order) {
     y += 18;
     const OutputStats* pr = s.find("fanplot/" + l + "/per_rev@nominal");
-    svg.rect(W - 205, y - 9, 16, 10, kind_colour(l), kind_colour(l), 0.4);
+    svg.rect(W - 205, y - 9, 16, 10, Paint{.fill = kind_colour(l), .stroke = kind_colour(l), .fill_opacity = 0.4});
     svg.text(W - 184, y, pr ? fmt::format("{}: {:.3f} +- {:.3f}", l, pr->mean, 2 * pr->sd) : l, 11);
   }
-  svg.save(file.string());
+  write_text_file(file, svg.str());
 }
 
 void spanwise_bands(const Summary& s, const Baseline& b, const fs::path& file) {
@@ -250,8 +253,7 @@ void spanwise_bands(const Summary& s, const Baseline& b, const fs::path& file) {
   const int cols = 3;
   const double pw = 330, ph = 250;
   Svg svg(cols * pw + 20, 2 * ph + 60);
-  svg.text(20, 26, fmt::format("{}: spanwise properties, mean and +-2 sigma over {} samples", b.rotor.name, s.samples), 16,
-           "start", "#000", 0, true);
+  svg.text(20, 26, fmt::format("{}: spanwise properties, mean and +-2 sigma over {} samples", b.rotor.name, s.samples), TextStyle{.size = 16, .bold = true});
   svg.text(20, 44, "band: mean +- 2 SD per station (lines join the stations); dots: baseline", 11, "start", "#444");
   for (std::size_t i = 0; i < std::size(props); ++i) {
     const Key& k = props[i];
@@ -273,23 +275,23 @@ void spanwise_bands(const Summary& s, const Baseline& b, const fs::path& file) {
     }
     if (r.empty()) continue;
     const double ox = 20 + (i % cols) * pw, oy = 60 + (i / cols) * ph;
-    const auto [ylo, yhi] = detail::padded(std::min(*std::min_element(lo.begin(), lo.end()), *std::min_element(base.begin(), base.end())),
+    const auto [ylo, yhi] = plot::padded(std::min(*std::min_element(lo.begin(), lo.end()), *std::min_element(base.begin(), base.end())),
                                            std::max(*std::max_element(hi.begin(), hi.end()), *std::max_element(base.begin(), base.end())), 0.08);
     const Box box{ox + 62, oy + 24, pw - 82, ph - 75, 0.2, 1.02, ylo, yhi};
-    svg.text(ox + 60, oy + 14, k.title, 12, "start", "#000", 0, true);
-    svg.axes(box, "r/R", k.unit, 5, 5);
+    svg.text(ox + 60, oy + 14, k.title, TextStyle{.size = 12, .bold = true});
+    svg.axes(box, "r/R", k.unit, AxesStyle::compact(5, 5));
     std::vector<std::pair<double, double>> band, mean;
     for (std::size_t j = 0; j < r.size(); ++j) band.emplace_back(box.px(r[j]), box.py(hi[j]));
     for (std::size_t j = r.size(); j-- > 0;) band.emplace_back(box.px(r[j]), box.py(lo[j]));
     for (std::size_t j = 0; j < r.size(); ++j) mean.emplace_back(box.px(r[j]), box.py(m[j]));
-    svg.polygon(band, "#3182bd", 0.25);
+    svg.polygon(band, Paint{.fill = "#3182bd", .fill_opacity = 0.25});
     svg.polyline(mean, "#3182bd", 1.6);
     for (std::size_t j = 0; j < r.size(); ++j) {
       svg.line(box.px(r[j]), box.py(lo[j]), box.px(r[j]), box.py(hi[j]), "#3182bd", 1.0);
-      svg.rect(box.px(r[j]) - 2.5, box.py(base[j]) - 2.5, 5, 5, "#000");
+      svg.rect(box.px(r[j]) - 2.5, box.py(base[j]) - 2.5, 5, 5, Paint{.fill = "#000"});
     }
   }
-  svg.save(file.string());
+  write_text_file(file, svg.str());
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cbm/error.hpp"
+#include "cbm/output_file.hpp"
 
 namespace cbm::mc {
 
@@ -99,10 +100,7 @@ void write_summary_json(const Summary& s, const std::filesystem::path& file) {
     outs[o.name] = std::move(e);
   }
   j["outputs"] = std::move(outs);
-  std::ofstream f(file);
-  if (!f) throw InputError(file.string(), "", "cannot write the summary");
-  f << j.dump(2) << '\n';
-  if (!f) throw InputError(file.string(), "", "cannot write the summary");
+  write_text_file(file, j.dump(2) + '\n');
 }
 
 }  // namespace cbm::mc

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include "cbm/core/strict_yaml.hpp"
 #include "cbm/error.hpp"
 
 namespace cbm::mc {
@@ -17,37 +18,25 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kTopKeys[] = {"rotor", "samples", "sampling", "seed", "stages", "parameters"};
-constexpr const char* kParamKeys[] = {"material", "layer", "property", "distribution", "cov", "sd", "sd_deg",
-                                      "min", "max", "per_station"};
+// The keys of a study file at each level (unknown keys: a warning with the nearest known key).
+KeySchema study_schema() {
+  KeySchema k;
+  k.add("", {"rotor", "samples", "sampling", "seed", "stages", "parameters"});
+  k.add("parameters[]", {"material", "layer", "property", "distribution", "cov", "sd", "sd_deg", "min", "max", "per_station"});
+  return k;
+}
 
-struct Ctx {
-  std::string source;
-  std::vector<std::string>* warnings;
-  [[noreturn]] void fail(const std::string& item, const std::string& what) const { throw InputError(source, item, what); }
-  double number(const YAML::Node& n, const std::string& item) const {
-    if (!n || !n.IsScalar()) fail(item, "expected a number");
-    try {
-      const double v = n.as<double>();
-      if (!std::isfinite(v)) fail(item, "expected a finite number");
-      return v;
-    } catch (const YAML::Exception&) {
-      fail(item, fmt::format("'{}' is not a number", n.Scalar()));
-    }
-  }
-  std::string text(const YAML::Node& n, const std::string& item) const {
-    if (!n || !n.IsScalar()) fail(item, "expected a text value");
-    return n.Scalar();
-  }
-  template <std::size_t N>
-  void check_keys(const YAML::Node& m, const std::string& path, const char* const (&keys)[N]) const {
-    for (const auto& kv : m) {
-      const std::string k = kv.first.Scalar();
-      if (std::find_if(std::begin(keys), std::end(keys), [&](const char* s) { return k == s; }) == std::end(keys))
-        warnings->push_back(fmt::format("{}: unknown key '{}{}' (ignored)", source, path.empty() ? "" : path + ".", k));
-    }
-  }
-};
+// Limits of the study values. An angle's standard deviation [deg]: beyond kAngleSdWarn the draws
+// cross the neighbouring ply directions of a usual layup (0/+-45/90, 45 deg apart: a 10 deg SD puts
+// 1 draw in 1000 past +-33 deg), beyond kAngleSdMax the distribution no longer describes a layup's
+// angle (a normal of 45 deg SD covers every direction). A relative standard deviation [-]: beyond
+// kCovWarn zero is less than 3.3 SD below the mean, so normal draws of a positive constant reach it
+// (at 0.3 one in 2300; the design refuses such samples), beyond kCovMax it is the spread of a guess,
+// not of a material (or a percentage written for a fraction). Samples: each one is a blade analysis of seconds, so 1e6 are days on a cluster; the
+// design holds samples x parameters numbers before the first one runs.
+constexpr double kAngleSdWarn = 10.0, kAngleSdMax = 45.0;  // [deg]
+constexpr double kCovWarn = 0.3, kCovMax = 1.0;            // [-]
+constexpr double kMaxSamples = 1e6;
 
 struct PropertyName {
   const char* key;
@@ -59,9 +48,34 @@ constexpr PropertyName kProperties[] = {
     {"nu_12", Property::nu_12}, {"nu_13", Property::nu_13}, {"nu_23", Property::nu_23}, {"rho", Property::rho},
     {"orientation", Property::Orientation}, {"thickness", Property::Thickness}};
 
-Parameter parse_parameter(const Ctx& ctx, const YAML::Node& n, const std::string& path) {
+// The size of the scatter: an angle's standard deviation (sd_deg or sd, or that of a uniform
+// min..max: (max - min) / sqrt(12)) and a relative standard deviation against the limits above.
+void check_spread(const StrictYaml& ctx, const YAML::Node& n, const Parameter& p) {
+  if (p.property == Property::Orientation) {
+    const bool bounds = p.min && p.max;
+    const double sd = bounds ? (*p.max - *p.min) / std::sqrt(12.0) : p.sd.value_or(0.0);
+    const std::string key = p.item + (bounds ? "" : n["sd_deg"] ? ".sd_deg" : ".sd");
+    const std::string what = bounds ? fmt::format("min..max {}..{} deg (a standard deviation of {:.3g} deg)", *p.min, *p.max, sd)
+                                    : fmt::format("a standard deviation of {} deg", sd);
+    if (sd > kAngleSdMax)
+      ctx.fail(key, fmt::format("{} is beyond {} deg: no longer the scatter of a ply angle (is it in radians or a "
+                                "typo?)", what, kAngleSdMax));
+    if (sd > kAngleSdWarn)
+      ctx.warn(fmt::format("{}: {} is large for a fibre angle (above {} deg the draws reach the neighbouring ply "
+                           "directions)", key, what, kAngleSdWarn));
+  }
+  if (p.cov) {
+    if (*p.cov > kCovMax)
+      ctx.fail(p.item + ".cov", fmt::format("{} is a relative standard deviation above {:.0f} % (cov is a fraction: "
+                                            "0.07 for 7 %)", *p.cov, 100 * kCovMax));
+    if (*p.cov > kCovWarn)
+      ctx.warn(fmt::format("{}.cov: {} is a wide scatter (above {:.0f} %, normal draws of a positive constant "
+                           "reach zero and such samples are refused)", p.item, *p.cov, 100 * kCovWarn));
+  }
+}
+
+Parameter parse_parameter(const StrictYaml& ctx, const YAML::Node& n, const std::string& path) {
   if (!n.IsMap()) ctx.fail(path, "a parameter is a mapping {material or layer, property, distribution, ...}");
-  ctx.check_keys(n, path, kParamKeys);
   Parameter p;
   if (n["material"] && n["layer"]) ctx.fail(path, "give either material or layer, not both");
   if (!n["material"] && !n["layer"]) ctx.fail(path, "missing 'material' or 'layer'");
@@ -122,8 +136,8 @@ Parameter parse_parameter(const Ctx& ctx, const YAML::Node& n, const std::string
     if (bounds && must_be_positive(p.property) && *p.min <= 0)
       ctx.fail(p.item + ".min", fmt::format("{} must stay positive, min is {}", prop, *p.min));
   }
-  if ((p.cov && *p.cov == 0) || (p.sd && *p.sd == 0))
-    ctx.warnings->push_back(fmt::format("{}: {}: zero scatter, the value stays nominal", ctx.source, p.item));
+  check_spread(ctx, n, p);
+  if ((p.cov && *p.cov == 0) || (p.sd && *p.sd == 0)) ctx.warn(fmt::format("{}: zero scatter, the value stays nominal", p.item));
   return p;
 }
 
@@ -158,15 +172,9 @@ bool has_stage(const Study& s, StageKind k) { return std::find(s.stages.begin(),
 Study parse_study(const std::string& text, const std::string& source, const fs::path& base_dir) {
   Study st;
   st.source = source;
-  const Ctx ctx{source, &st.warnings};
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    ctx.fail(fmt::format("line {}, column {}", e.mark.line + 1, e.mark.column + 1), e.msg);
-  }
-  if (!root.IsMap()) ctx.fail("", "a study file is a mapping with keys rotor, samples, sampling, seed, stages, parameters");
-  ctx.check_keys(root, "", kTopKeys);
+  const StrictYaml ctx(source, &st.warnings);
+  const YAML::Node root = parse_strict_yaml(ctx, text);
+  study_schema().check(root, ctx);
 
   if (!root["rotor"]) ctx.fail("rotor", "missing (the baseline rotor file)");
   const fs::path rotor = ctx.text(root["rotor"], "rotor");
@@ -175,8 +183,9 @@ Study parse_study(const std::string& text, const std::string& source, const fs::
 
   if (!root["samples"]) ctx.fail("samples", "missing");
   const double n = ctx.number(root["samples"], "samples");
-  if (!(n >= 1) || n != std::floor(n) || n > 1e8)
-    ctx.fail("samples", fmt::format("must be a positive whole number (at most 1e8), got {}", root["samples"].Scalar()));
+  if (!(n >= 1) || n != std::floor(n) || n > kMaxSamples)
+    ctx.fail("samples", fmt::format("must be a positive whole number (at most {:g}), got {}", kMaxSamples,
+                                    root["samples"].Scalar()));
   st.samples = static_cast<int>(n);
 
   const std::string sampling = root["sampling"] ? ctx.text(root["sampling"], "sampling") : "lhs";

@@ -123,8 +123,8 @@ TEST(Blade, UnknownKeysWarnOnceWithTheirPath) {
   t += "unknown_block: 1\n";
   const BladeSpec b = parse_blade(t, "uh60a_blade.yaml");
   ASSERT_EQ(b.warnings.size(), 2u);
-  EXPECT_EQ(b.warnings[0], "uh60a_blade.yaml: unknown key 'unknown_block' (ignored)");
-  EXPECT_EQ(b.warnings[1], "uh60a_blade.yaml: unknown key 'components.blade.outer_shape_bem.chord.valuez' (ignored)");
+  EXPECT_EQ(b.warnings[0], "uh60a_blade.yaml: unknown key 'unknown_block' (line 24) (ignored)");
+  EXPECT_EQ(b.warnings[1], "uh60a_blade.yaml: unknown key 'components.blade.outer_shape_bem.chord.valuez' (line 7) (ignored; did you mean 'values'?)");
   EXPECT_NEAR(b.stations[0].section.outer.chord, 0.75, 1e-12);  // values, not valuez
 
   auto only_warning = [](const std::string& text) {
@@ -133,15 +133,15 @@ TEST(Blade, UnknownKeysWarnOnceWithTheirPath) {
     return w.warnings.empty() ? std::string() : w.warnings[0];
   };
   EXPECT_EQ(only_warning(replace(kBlade, "        - position: 0.5\n", "        - position: 0.5\n          mesh_resolutoin: 3\n")),
-            "b.yaml: unknown key 'components.blade.internal_structure_2d_fem.sections[0].mesh_resolutoin' (ignored)");
+            "b.yaml: unknown key 'components.blade.internal_structure_2d_fem.sections[0].mesh_resolutoin' (line 13) (ignored; did you mean 'mesh_resolution'?)");
   EXPECT_EQ(only_warning(replace(kBlade, "{id: 0, filler: foam,", "{id: 0, filer: foam,")),
-            "b.yaml: unknown key 'components.blade.internal_structure_2d_fem.sections[0].segments[0].filer' (ignored)");
+            "b.yaml: unknown key 'components.blade.internal_structure_2d_fem.sections[0].segments[0].filer' (line 15) (ignored; did you mean 'filler'?)");
   EXPECT_EQ(only_warning(replace(kBlade, "  - name: thick\n", "  - name: thick\n    coordinate: 1\n")),
-            "b.yaml: unknown key 'airfoils[1].coordinate' (ignored)");
+            "b.yaml: unknown key 'airfoils[1].coordinate' (line 20) (ignored; did you mean 'coordinates'?)");
   EXPECT_EQ(only_warning(replace(kBlade, "name: foam,", "name: foam, E_11: 1.0,")),
-            "b.yaml: unknown key 'materials[1].E_11' (ignored)");
+            "b.yaml: unknown key 'materials[1].E_11' (line 23) (ignored; did you mean 'E_1'?)");
   EXPECT_EQ(only_warning(replace(kBlade, "    outer_shape_bem:\n", "    outer_shape_bm: 1\n    outer_shape_bem:\n")),
-            "b.yaml: unknown key 'components.blade.outer_shape_bm' (ignored)");
+            "b.yaml: unknown key 'components.blade.outer_shape_bm' (line 5) (ignored; did you mean 'outer_shape_bem'?)");
 }
 
 // A SONATA file carries many schema keys we do not use: none of them may warn.
@@ -266,7 +266,7 @@ TEST(Blade, MalformedStationsNameFileAndItem) {
   };
   const std::string layer = "components.blade.internal_structure_2d_fem.sections[0].segments[0].layup[0] 'skin'";
   const std::string nan = error_of(replace(kBlade, "[0.0, 1.0, 0.002, 0, cfrp, skin]", "[0.0, 1.0, .nan, 0, cfrp, skin]"));
-  EXPECT_EQ(nan, "b.yaml: " + layer + ".thickness: is not a finite number");
+  EXPECT_EQ(nan, "b.yaml: " + layer + ".thickness: '.nan' is not a finite number (line 15)");
   const std::string s = error_of(replace(kBlade, "[0.0, 1.0, 0.002, 0, cfrp, skin]", "[0.0, 1.2, 0.002, 0, cfrp, skin]"));
   EXPECT_EQ(s.rfind("b.yaml: " + layer + ".end: s = 1.2", 0), 0u) << s;
   EXPECT_NE(s.find("outside [0, 1]"), std::string::npos) << s;
@@ -279,6 +279,6 @@ TEST(Blade, MalformedStationsNameFileAndItem) {
   const std::string label = error_of(replace(kBlade, "labels: [thin, thick]", "labels: [thin, thik]"));
   EXPECT_EQ(label, "b.yaml: components.blade.outer_shape_bem.airfoil_position.labels[1]: unknown airfoil 'thik'");
   const std::string sections = error_of(replace(kBlade, "      sections:\n", "      sektions:\n"));
-  EXPECT_EQ(sections, "b.yaml: components.blade.internal_structure_2d_fem.sections: missing required key");
+  EXPECT_EQ(sections, "b.yaml: components.blade.internal_structure_2d_fem.sections: missing");
   for (const std::string& e : {nan, s, mat, filler, r, label, sections}) EXPECT_EQ(e.find('\n'), std::string::npos) << e;
 }

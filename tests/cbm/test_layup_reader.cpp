@@ -57,7 +57,7 @@ TEST(LayupReader, ListAndDictRows) {
 TEST(LayupReader, Errors) {
   const std::string yaml_err = error_of("name: t\nouter: [unclosed\n");
   EXPECT_NE(yaml_err.find("f.yaml: line "), std::string::npos) << yaml_err;
-  EXPECT_NE(yaml_err.find("column"), std::string::npos) << yaml_err;
+  EXPECT_NE(yaml_err.find("end of sequence flow not found"), std::string::npos) << yaml_err;
   EXPECT_NE(error_of(replace(kGood, "  box: {width: 0.1, height: 0.05}\n", "")).find("outer"), std::string::npos);
   const std::string neg = error_of(replace(kGood, "0.001, 15", "-0.001, 15"));
   EXPECT_NE(neg.find("f.yaml: section.segments[0].layup[0] 'ply1'.thickness"), std::string::npos) << neg;
@@ -73,25 +73,26 @@ TEST(LayupReader, Errors) {
   EXPECT_NE(pd.find("alu"), std::string::npos) << pd;
 }
 
-// FORMATS.md: unknown keys are ignored with a warning naming the file and the full key path, once.
+// FORMATS.md: unknown keys are ignored with a warning naming the file, the full key path and its
+// line, once, with the nearest known key when one is close (the strict-YAML policy of every file).
 TEST(LayupReader, UnknownKeyAtDepthWarnsOnceWithItsPath) {
   const SectionSpec s = parse_layup(replace(kGood, "filler: foam", "filer: foam"), "f.yaml", ".");
   ASSERT_EQ(s.warnings.size(), 1u);
-  EXPECT_EQ(s.warnings[0], "f.yaml: unknown key 'section.segments[0].filer' (ignored)");
+  EXPECT_EQ(s.warnings[0], "f.yaml: unknown key 'section.segments[0].filer' (line 9) (ignored; did you mean 'filler'?)");
   EXPECT_FALSE(s.segments[0].filler.has_value());  // the misspelt key really is ignored
 
   const SectionSpec m = parse_layup(replace(kGood, "name: alu,", "name: alu, rhoo: 1.0,"), "f.yaml", ".");
   ASSERT_EQ(m.warnings.size(), 1u);
-  EXPECT_EQ(m.warnings[0], "f.yaml: unknown key 'materials[1].rhoo' (ignored)");
+  EXPECT_EQ(m.warnings[0], "f.yaml: unknown key 'materials[1].rhoo' (line 15) (ignored; did you mean 'rho'?)");
 
   const SectionSpec l = parse_layup(replace(kGood, "orientation: 0,", "orientation: 0, orientaton: 5,"), "f.yaml", ".");
   ASSERT_EQ(l.warnings.size(), 1u);
-  EXPECT_EQ(l.warnings[0], "f.yaml: unknown key 'section.segments[0].layup[1].orientaton' (ignored)");
+  EXPECT_EQ(l.warnings[0], "f.yaml: unknown key 'section.segments[0].layup[1].orientaton' (line 12) (ignored; did you mean 'orientation'?)");
   EXPECT_DOUBLE_EQ(l.segments[0].layers[1].orientation, 0.0);
 
   const SectionSpec o = parse_layup(replace(kGood, "height: 0.05}", "height: 0.05, depth: 1}"), "f.yaml", ".");
   ASSERT_EQ(o.warnings.size(), 1u);
-  EXPECT_EQ(o.warnings[0], "f.yaml: unknown key 'outer.box.depth' (ignored)");
+  EXPECT_EQ(o.warnings[0], "f.yaml: unknown key 'outer.box.depth' (line 4) (ignored)");
   EXPECT_TRUE(parse_layup(kGood, "f.yaml", ".").warnings.empty());
 }
 

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "cbm/beam/analysis.hpp"
@@ -204,40 +205,36 @@ TEST(ReaderWarnings, PlyAnglesThatLookLikeRadians) {
   EXPECT_EQ(parse_blade(kBlade, "b.yaml").warnings.size(), 1u);
 }
 
+// A key given twice in one mapping: yaml-cpp reads the first value, PyYAML (and so SONATA) the last,
+// so the file means two things; under the one strict-YAML policy of every file kind (issue 20) it is
+// an error naming both lines and the mapping, whether the values differ or not and whether the
+// reader uses the key or not (it was a warning for the same value or an ignored key).
 TEST(ReaderWarnings, KeyGivenTwice) {
   const std::string text = file_text(layup_path("uh60a_r040.yaml"));
-  // Different values of a key the reader uses: an error naming the key path and both lines.
-  const std::string twice = replace(text, "  mesh_resolution: 450\n", "  mesh_resolution: 450\n  mesh_resolution: 120\n");
-  std::string e;
-  try {
-    parse(twice, "twice.yaml");
-  } catch (const InputError& x) {
-    e = x.what();
-  }
-  EXPECT_EQ(e, "twice.yaml: section.mesh_resolution: key given twice (lines 15 and 16) with different values; keep one of them");
-  // The same value twice: a warning.
-  const SectionSpec same = parse(replace(text, "  mesh_resolution: 450\n", "  mesh_resolution: 450\n  mesh_resolution: 450\n"), "same.yaml");
-  ASSERT_EQ(same.warnings.size(), 1u);
-  EXPECT_EQ(same.warnings[0], "same.yaml: key 'section.mesh_resolution' given twice (lines 15 and 16), same value");
-  EXPECT_EQ(same.mesh_resolution, 450);
-  // Material constants: used keys are errors, ignored ones (a SONATA description, say) warnings.
-  const std::string mat = replace(text, "nu_12: 0.28, nu_13: 0.28, nu_23: 0.4,", "nu_12: 0.28, nu_13: 0.28, nu_23: 0.4, nu_12: 0.25,");
-  try {
-    parse(mat, "mat.yaml");
-    e.clear();
-  } catch (const InputError& x) {
-    e = x.what();
-  }
-  EXPECT_NE(e.find("mat.yaml: materials[2].nu_12: key given twice (lines 69 and 69) with different values"), std::string::npos) << e;
-  const SectionSpec strength =
-      parse(replace(text, "nu_12: 0.28, nu_13: 0.28, nu_23: 0.4,", "nu_12: 0.28, nu_13: 0.28, nu_23: 0.4, source: a, source: b,"),
-            "xt.yaml");
-  ASSERT_EQ(strength.warnings.size(), 1u);
-  EXPECT_NE(strength.warnings[0].find("xt.yaml: key 'materials[2].source' given twice (lines"), std::string::npos) << strength.warnings[0];
-  EXPECT_NE(strength.warnings[0].find("not read (ignored)"), std::string::npos);
+  auto error = [](const std::function<void()>& f) {
+    try {
+      f();
+    } catch (const InputError& x) {
+      return std::string(x.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error([&] { parse(replace(text, "  mesh_resolution: 450\n", "  mesh_resolution: 450\n  mesh_resolution: 120\n"), "twice.yaml"); }),
+            "twice.yaml: line 16: key 'mesh_resolution' given twice in one mapping (first on line 15, in 'section'); YAML keys "
+            "must be unique");
+  // The same value twice, and a key the reader does not read (a SONATA description): the same error.
+  EXPECT_NE(error([&] { parse(replace(text, "  mesh_resolution: 450\n", "  mesh_resolution: 450\n  mesh_resolution: 450\n"), "same.yaml"); })
+                .find("same.yaml: line 16: key 'mesh_resolution' given twice"),
+            std::string::npos);
+  const std::string ignored = error([&] {
+    parse(replace(text, "nu_12: 0.28, nu_13: 0.28, nu_23: 0.4,", "nu_12: 0.28, nu_13: 0.28, nu_23: 0.4, source: a, source: b,"), "xt.yaml");
+  });
+  EXPECT_NE(ignored.find("xt.yaml: line 69: key 'source' given twice in one mapping (first on line 69, in 'materials[2]')"),
+            std::string::npos)
+      << ignored;
   // Blade files: the outer shape.
   const std::string chord = blade_error(replace(kBlade, "      twist: {grid", "      chord: {grid: [0.0, 1.0], values: [0.6, 0.6]}\n      twist: {grid"));
-  EXPECT_NE(chord.find("b.yaml: components.blade.outer_shape_bem.chord: key given twice (lines 7 and 8) with different values"),
+  EXPECT_NE(chord.find("b.yaml: line 8: key 'chord' given twice in one mapping (first on line 7, in 'components.blade.outer_shape_bem')"),
             std::string::npos)
       << chord;
 }

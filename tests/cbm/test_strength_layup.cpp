@@ -121,7 +121,7 @@ TEST(StrengthLayup, BadStrengths) {
   EXPECT_NE(e.find("materials[0] 'cfrp'.Xt[1]"), std::string::npos) << e;
   e = error_of(layup_with(base + "Xt: 1800e6, Xc: 1200e6, Yt: 60e6, Yc: 200e6, S21: strong}\n" + kFoam));
   EXPECT_NE(e.find("S21"), std::string::npos) << e;
-  EXPECT_NE(e.find("expected a number"), std::string::npos) << e;
+  EXPECT_NE(e.find("'strong' is not a number"), std::string::npos) << e;
   // A Tsai-Wu interaction that opens the failure surface.
   e = error_of(layup_with(base + "Xt: 1800e6, Xc: 1200e6, Yt: 60e6, Yc: 200e6, S21: 90e6, F12: -1.0e-15}\n" + kFoam));
   EXPECT_NE(e.find("F12"), std::string::npos) << e;

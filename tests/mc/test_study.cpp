@@ -88,6 +88,46 @@ TEST(Study, ParseErrorsNameFileAndKey) {
   EXPECT_NE(w.warnings[0].find("unknown key 'parameters[0].cv'"), std::string::npos);
 }
 
+// Issue 20: the study file goes through the one strict-YAML reader (duplicate keys, nearest-key
+// suggestions, non-finite numbers: the messages of the rotor file), and the sizes of the scatter and
+// of the study are checked before anything is drawn.
+TEST(Study, StrictYamlAndRangeChecks) {
+  const std::string ok = "  - {material: ht_carbon, property: E_1, distribution: normal, cov: 0.07}\n";
+  expect_error([&] { parse("rotor: rotor.yaml\nsamples: 4\nsamples: 5\nseed: 1\nparameters:\n" + ok); },
+               {"s.yaml", "line 3", "key 'samples' given twice", "first on line 2"});
+  expect_error([&] { parse(study_text("  - {material: ht_carbon, property: E_1, distribution: normal, cov: 0.07, cov: 0.1}\n")); },
+               {"s.yaml", "key 'cov' given twice"});
+  expect_error([&] { parse(study_text("  - {material: ht_carbon, property: E_1, distribution: normal, cov: .nan}\n")); },
+               {"parameters[0] (ht_carbon E_1).cov", "not a finite number"});
+  const Study near = parse("rotor: rotor.yaml\nsamples: 4\nseed: 1\nsampilng: lhs\nparameters:\n" + ok);
+  ASSERT_EQ(near.warnings.size(), 1u);
+  EXPECT_NE(near.warnings[0].find("unknown key 'sampilng' (line 4) (ignored; did you mean 'sampling'?)"), std::string::npos)
+      << near.warnings[0];
+  // The fibre-angle standard deviation: beyond 45 deg an error (sd_deg: 1e6 was accepted), beyond 10 deg
+  // a warning; the same for `sd` and for the spread of a uniform min..max.
+  expect_error([&] { parse(study_text("  - {layer: box_45, property: orientation, distribution: normal, sd_deg: 1e6}\n")); },
+               {"parameters[0] (box_45 orientation).sd_deg", "beyond 45 deg"});
+  expect_error([&] { parse(study_text("  - {layer: box_45, property: orientation, distribution: normal, sd: 50}\n")); },
+               {"parameters[0] (box_45 orientation).sd", "beyond 45 deg"});
+  expect_error([&] { parse(study_text("  - {layer: box_45, property: orientation, distribution: uniform, min: -90, max: 180}\n")); },
+               {"parameters[0] (box_45 orientation)", "min..max -90..180 deg", "beyond 45 deg"});
+  EXPECT_TRUE(parse(study_text("  - {layer: box_45, property: orientation, distribution: normal, sd_deg: 10}\n")).warnings.empty());
+  const Study wide = parse(study_text("  - {layer: box_45, property: orientation, distribution: normal, sd_deg: 20}\n"));
+  ASSERT_EQ(wide.warnings.size(), 1u);
+  EXPECT_NE(wide.warnings[0].find("parameters[0] (box_45 orientation).sd_deg: a standard deviation of 20 deg is large"),
+            std::string::npos) << wide.warnings[0];
+  // A relative standard deviation: above 100 % an error (a percentage given for a fraction), above 30 % a warning.
+  expect_error([&] { parse(study_text("  - {material: ht_carbon, property: E_1, distribution: normal, cov: 7}\n")); },
+               {"parameters[0] (ht_carbon E_1).cov", "above 100 %", "0.07 for 7 %"});
+  const Study wcov = parse(study_text("  - {material: ht_carbon, property: E_1, distribution: normal, cov: 0.4}\n"));
+  ASSERT_EQ(wcov.warnings.size(), 1u);
+  EXPECT_NE(wcov.warnings[0].find("cov: 0.4 is a wide scatter"), std::string::npos) << wcov.warnings[0];
+  // Samples: whole, positive and at most 1e6, refused before the design is allocated.
+  expect_error([&] { parse(study_text(ok, "samples: 1e9\nseed: 1\n")); }, {"samples", "at most 1e+06", "1e9"});
+  expect_error([&] { parse(study_text(ok, "samples: -3\nseed: 1\n")); }, {"samples", "positive whole number"});
+  EXPECT_EQ(parse(study_text(ok, "samples: 1000000\nseed: 1\n")).samples, 1000000);
+}
+
 TEST(Study, BaselineChecksNameMaterialAndLayer) {
   expect_error([&] { load_baseline(parse(study_text("  - {material: kevlar, property: E_1, distribution: normal, cov: 0.1}\n")), 1); },
                {"s.yaml", "parameters[0] (kevlar E_1)", "unknown material 'kevlar'", "ht_carbon"});

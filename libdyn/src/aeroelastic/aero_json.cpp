@@ -6,6 +6,7 @@
 
 #include "cbm/dyn/aeroelastic.hpp"
 #include "cbm/error.hpp"
+#include "cbm/output_file.hpp"
 
 namespace cbm::dyn {
 namespace {
@@ -13,10 +14,7 @@ namespace {
 using nlohmann::json;
 
 void write(const std::string& text, const std::filesystem::path& file) {
-  std::ofstream f(file);
-  if (!f) throw InputError(file.string(), "output", "cannot be written");
-  f << text << '\n';
-  if (!f) throw InputError(file.string(), "output", "write failed");
+  write_text_file(file, text + '\n');
 }
 
 json perf_json(const RotorPerformance& p) {

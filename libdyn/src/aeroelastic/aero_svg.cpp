@@ -13,6 +13,8 @@
 #include "cbm/core/svg.hpp"
 #include "cbm/dyn/aeroelastic.hpp"
 #include "cbm/error.hpp"
+#include "cbm/output_file.hpp"
+#include "cbm/core/constants.hpp"
 
 namespace cbm::dyn {
 namespace {
@@ -23,9 +25,7 @@ using plot::Svg;
 const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#17becf", "#7f7f7f", "#bcbd22"};
 
 void save(const Svg& s, const std::filesystem::path& file) {
-  std::ofstream f(file);
-  if (!f) throw InputError(file.string(), "output", "cannot be written");
-  f << s.str();
+  write_text_file(file, s.str());
 }
 
 struct Series {
@@ -133,7 +133,7 @@ void disk(const std::filesystem::path& file, const std::string& title, const std
   const double dpsi = 360.0 / K;
   auto pt = [&](double rr, double psi) {
     // psi from the bottom, counterclockwise seen from above (right = 90 deg).
-    const double p = psi * std::numbers::pi / 180.0;
+    const double p = psi * kDeg;
     const double side = clockwise ? -1.0 : 1.0;  // advancing side on the right for counterclockwise
     return std::pair<double, double>(cx + side * Rpx * rr * std::sin(p), cy + Rpx * rr * std::cos(p));
   };

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "cbm/error.hpp"
+#include "cbm/core/constants.hpp"
 
 namespace cbm::dyn::detail {
 namespace {
@@ -33,7 +34,7 @@ ModalModel build_modal_model(const BeamSystem& sys, double omega, const SteadyLo
                              const SteadyState* start) {
   ModalModel m;
   m.omega = omega;
-  m.collective = sys.collective_deg * 3.14159265358979323846 / 180.0;
+  m.collective = sys.collective_deg * kDeg;
   m.pitch_spring = pitch_spring(sys);
   m.steady = solve_steady_state(sys, omega, opt.steady, start, nullptr, &loads);
   const InertiaMatrices in = inertia_at(sys, m.steady.q);

@@ -143,11 +143,7 @@ MarchResult march_to_periodic(const PeriodicProblem& pb, const Controls& c, doub
       tau = tau1;
     }
     // Harmonics of blade 0 over this revolution.
-    Eigen::MatrixXd E = Eigen::MatrixXd::Zero(n, basis.size());
-    for (int j = 0; j < steps; ++j) {
-      const Eigen::RowVectorXd bj = basis.basis_at(2.0 * std::numbers::pi * j / steps);
-      for (int i = 0; i < basis.size(); ++i) E.col(i) += samples.col(j) * bj(i) * (i == 0 ? 1.0 : 2.0) / steps;
-    }
+    const Eigen::MatrixXd E = basis.coefficients(samples);
     double change = 0.0;
     for (int i = 0; i < n; ++i) change = std::max(change, (E.row(i) - prevE.row(i)).cwiseAbs().maxCoeff() * scale(i));
     prevE = E;
@@ -177,10 +173,7 @@ MarchResult march_to_periodic(const PeriodicProblem& pb, const Controls& c, doub
       Eigen::MatrixXd X = Eigen::MatrixXd::Zero(nx, xb.size());
       if (nx) {
         if (inflow.dynamic()) {
-          for (int j = 0; j < steps; ++j) {
-            const Eigen::RowVectorXd bj = xb.basis_at(2.0 * std::numbers::pi * j / steps);
-            for (int i = 0; i < xb.size(); ++i) X.col(i) += xsamples.col(j) * bj(i) * (i == 0 ? 1.0 : 2.0) / steps;
-          }
+          X = xb.coefficients(xsamples);
         } else {
           X.col(0) = x;
         }

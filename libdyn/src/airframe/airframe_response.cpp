@@ -33,6 +33,7 @@
 
 #include "cbm/dyn/airframe.hpp"
 #include "cbm/error.hpp"
+#include "cbm/core/constants.hpp"
 
 namespace cbm::dyn {
 namespace {
@@ -121,7 +122,7 @@ Phasor phasor(Complex z) { return Phasor{z.real(), -z.imag()}; }
 }  // namespace
 
 double Phasor::amplitude() const { return std::hypot(cos, sin); }
-double Phasor::phase_deg() const { return std::atan2(sin, cos) * 180.0 / std::numbers::pi; }
+double Phasor::phase_deg() const { return std::atan2(sin, cos) * kRadToDeg; }
 
 AirframeModes airframe_without_rotor(const AirframeModel& m) {
   validate_airframe(m);

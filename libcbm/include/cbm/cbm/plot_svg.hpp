@@ -1,5 +1,5 @@
 #pragma once
-// Minimal SVG line plots for spanwise properties (one or more series against r/R).
+// SVG line plots of spanwise properties (one or more series against r/R; the strength ratios).
 #include <string>
 #include <vector>
 

@@ -33,12 +33,26 @@ public:
 
   /// Value at any psi of the series with coefficients c (one row per coefficient, columns = signals).
   Eigen::RowVectorXd basis_at(double psi) const;
+  /// Coefficients (signals x size()) of periodic signals sampled at M points psi_j = 2 pi j / M, one
+  /// column a sample (M need not be samples(); more than twice the highest harmonic for the
+  /// coefficients to be exact for a band-limited signal): the rectangle rule, mean weight 1/M, the
+  /// others 2/M (the time-marched revolution of the aeroelastic solution).
+  Eigen::MatrixXd coefficients(const Eigen::MatrixXd& samples) const;
 
 private:
   std::vector<int> harmonics_;
   std::vector<double> psi_;
   Eigen::MatrixXd S_, S1_, S2_, P_, D_;
 };
+
+/// Harmonics 0..nmax of one signal: f(psi) = cos[0] + sum_n (cos[n] cos n psi + sin[n] sin n psi),
+/// sin[0] = 0.
+struct Harmonics {
+  std::vector<double> cos, sin;
+};
+/// Harmonics 0..nmax of samples v_k at psi_k = 2 pi k / K (K = v.size(), more than 2 nmax for exact
+/// coefficients of a band-limited signal; above, the higher harmonics alias).
+Harmonics harmonics_of(const std::vector<double>& v, int nmax);
 
 /// Smallest number of samples, a multiple of `multiple`, that resolves harmonics up to h without
 /// aliasing of quadratic nonlinearities (at least 3h + 1) [-].

@@ -1,8 +1,11 @@
 #pragma once
-// Private: strict reading of rotor-file YAML, shared by the rotor reader (rotor_io.cpp) and the
-// readers of further blocks that plug into it (rotor_blocks.hpp). Every error names the file and the
-// key path; numbers must be finite, counts integers; unknown keys are warnings, with the nearest known
-// key when one is close (`lag_dampr` -> `lag_damper`); a key given twice in one mapping is an error.
+// Strict reading of YAML, the one policy of every file kind (rotor, layup, blade: SONATA and windIO,
+// study, airframe, unsteady constants). Every error names the file and the key path; numbers must be
+// finite, counts integers; unknown keys are warnings, with the nearest known key when one is close
+// (`lag_dampr` -> `lag_damper`); a key given twice in one mapping is an error (yaml-cpp reads the
+// first value, PyYAML and so SONATA the last: the same file would mean two things); a document
+// larger than kMaxYamlBytes, or whose aliases expand to more than kMaxYamlNodes nodes (a "billion
+// laughs" of nested aliases), is refused before any reader walks it.
 #include <map>
 #include <set>
 #include <string>
@@ -13,6 +16,13 @@
 #include "cbm/core/types.hpp"
 
 namespace cbm {
+
+/// Limits of a YAML document: its size [bytes] and its nodes with every alias expanded [-]. Real
+/// inputs stay far below (the windIO file of the IEA 15 MW blade used in the tests: 0.2 MB, 1.8e4
+/// nodes); a 2 KB file of nested aliases expands to 1e10 nodes, whose walk would take hours, and is
+/// stopped after 2e6 (a fraction of a second).
+inline constexpr std::size_t kMaxYamlBytes = 64u << 20;
+inline constexpr std::size_t kMaxYamlNodes = 2'000'000;
 
 class StrictYaml {
 public:
@@ -36,11 +46,18 @@ public:
   Matrix6d matrix(const YAML::Node& n, const std::string& path) const;
   /// A scalar text.
   std::string text(const YAML::Node& n, const std::string& path) const;
+  /// The warning for a key no reader knows: `path` (its full key path) and its line, and `nearest`
+  /// (from nearest_key) when not empty.
+  void warn_unknown_key(const YAML::Node& key, const std::string& path, const std::string& nearest) const;
 
 private:
   std::string file_;
   std::vector<std::string>* warnings_;
 };
+
+/// The known key closest to `key`, when it is a near miss (up to two edits, fewer than a third of
+/// the key's letters), else "".
+std::string nearest_key(const std::string& key, const std::set<std::string>& known);
 
 /// The keys the readers know at each mapping level of a rotor file. Levels are key paths with "[]"
 /// for the entries of a list: "" (top), "blade", "blade.stations[]", "root.articulated", ...
