@@ -55,7 +55,7 @@ double seconds_since(double t0) { return Clock::now() - t0; }
 // Angle [deg] of the axes in which the symmetric 2x2 block [a b; b c] is diagonal.
 double principal_angle_deg(double a, double b, double c) {
   if (std::abs(b) <= 1e-14 * (std::abs(a) + std::abs(c))) return 0.0;
-  return 0.5 * std::atan2(2.0 * b, a - c) * kRadToDeg;
+  return 0.5 * rad_to_deg(std::atan2(2.0 * b, a - c));
 }
 
 }  // namespace

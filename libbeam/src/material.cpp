@@ -193,7 +193,7 @@ Matrix6d strain_rotation(const Matrix3d& Q) {
 }
 
 Matrix3d material_axes(double theta1_deg, double theta3_deg) {
-  const double t1 = theta1_deg * kDeg, t3 = theta3_deg * kDeg;
+  const double t1 = deg_to_rad(theta1_deg), t3 = deg_to_rad(theta3_deg);
   const double c1 = std::cos(t1), s1 = std::sin(t1), c3 = std::cos(t3), s3 = std::sin(t3);
   // Ply frame (rows y1, y2, y3 in beam coordinates): rotation by theta1 about x1.
   Matrix3d Y;

@@ -16,7 +16,7 @@ Matrix3d skew(const Vector3d& v) {
 }
 
 Vector2d rotate_point(const Vector2d& x, double angle_deg) {
-  const double t = angle_deg * kDeg, c = std::cos(t), s = std::sin(t);
+  const double t = deg_to_rad(angle_deg), c = std::cos(t), s = std::sin(t);
   return Vector2d(c * x(0) + s * x(1), -s * x(0) + c * x(1));
 }
 
@@ -62,7 +62,7 @@ Matrix6d mass_about_point(const Matrix6d& M, const Vector2d& p) {
 }
 
 Matrix6d axes_rotation(double angle_deg) {
-  const double t = angle_deg * kDeg, c = std::cos(t), s = std::sin(t);
+  const double t = deg_to_rad(angle_deg), c = std::cos(t), s = std::sin(t);
   Matrix3d R;
   R << 1, 0, 0,
        0, c, s,

@@ -114,7 +114,7 @@ BladeSpec parse_sonata_blade(const YAML::Node& root, const std::string& source, 
     s.name = detail::station_name(blade.name, st.r);
     s.outer.kind = OuterKind::Airfoil;
     s.outer.chord = chord.at(st.r);
-    s.outer.twist_deg = twist.at(st.r) * kRadToDeg;  // SONATA twist is in rad
+    s.outer.twist_deg = rad_to_deg(twist.at(st.r));  // SONATA twist is in rad
     s.outer.pitch_axis = pitch.at(st.r);
     s.outer.airfoil = detail::station_airfoil(ctx, afp, airfoils, st.r);
     detail::parse_section_block(ctx, sections[k], p, s, materials);

@@ -87,7 +87,7 @@ struct Piece {
 };
 
 Vector2d rotate(const Vector2d& p, double deg) {
-  const double c = std::cos(deg * kDeg), s = std::sin(deg * kDeg);
+  const double c = std::cos(deg_to_rad(deg)), s = std::sin(deg_to_rad(deg));
   return {c * p.x() - s * p.y(), s * p.x() + c * p.y()};
 }
 
@@ -162,7 +162,7 @@ void add_coordinate_pieces(OuterCurve::Impl& impl, const std::vector<Vector2d>& 
   for (int i = 0; i < n; ++i) {
     const Vector2d u = q[i] - q[(i - 1 + n) % n], v = q[(i + 1) % n] - q[i];
     const double turn = std::abs(std::atan2(u.x() * v.y() - u.y() * v.x(), u.dot(v)));
-    if (turn > kCornerTurnDeg * kDeg) corner.push_back(i);
+    if (turn > deg_to_rad(kCornerTurnDeg)) corner.push_back(i);
   }
   auto spline = [&](const std::vector<Vector2d>& pts, bool periodic) {
     Piece p;

@@ -43,7 +43,7 @@ std::string line_plot_svg(const PlotSpec& p, int W, int H) {
     for (double d = std::ceil(y0); d <= y1; d += 1.0) yticks.push_back(d);
   else
     yticks = plot::ticks(y0, y1, 6);
-  for (double xv : plot::ticks(x0, x1, 6)) svg.text(a.px(xv), H - bottom + 18, num(xv), 12, "middle");
+  for (double xv : plot::ticks(x0, x1, 8)) svg.text(a.px(xv), H - bottom + 18, num(xv), 12, "middle");
   for (double yv : yticks) {
     svg.text(left - 6, a.py(yv) + 4, num(p.log_y ? std::pow(10.0, yv) : yv), 12, "end");
     svg.line(left, a.py(yv), W - right, a.py(yv), "#ddd");

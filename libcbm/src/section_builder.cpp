@@ -145,7 +145,7 @@ double smallest_width(const OuterCurve& curve) {
   const SampledCurve sc = curve.sample(720, {});
   double w = 1e300;
   for (int k = 0; k < 180; ++k) {
-    const double a = k * kDeg;
+    const double a = deg_to_rad(k);
     const Vector2d n(std::cos(a), std::sin(a));
     double lo = 1e300, hi = -1e300;
     for (const Vector2d& p : sc.points) lo = std::min(lo, p.dot(n)), hi = std::max(hi, p.dot(n));
@@ -337,7 +337,7 @@ MeshQuality mesh_quality(const SectionMesh& mesh) {
     (quad ? q.quads : q.triangles)++;
     std::vector<Vector2d> p;
     for (int i = 0; i < nc; ++i) p.push_back(mesh.nodes.col(e.nodes[i]));
-    q.min_angle_deg = std::min(q.min_angle_deg, detail::min_angle(p) * kRadToDeg);
+    q.min_angle_deg = std::min(q.min_angle_deg, rad_to_deg(detail::min_angle(p)));
     double longest = 0.0;
     for (int i = 0; i < nc; ++i) longest = std::max(longest, (p[(i + 1) % nc] - p[i]).norm());
     const double area = std::abs(signed_area(p));

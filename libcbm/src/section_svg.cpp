@@ -78,7 +78,7 @@ void define_ply_ticks(Svg& svg, const SectionModel& model, const Layout& l) {
     }
     const double len = 0.35 * size * l.f.scale;  // half length in main-view pixels
     if (len * l.k < 2.0) continue;
-    const double a = (el.theta1 + el.theta3) * kDeg;
+    const double a = deg_to_rad(el.theta1 + el.theta3);
     const Vector2d d(std::cos(a), std::sin(a));
     svg.line(l.f.X(c.x()) - len * d.x(), l.f.Y(c.y()) + len * d.y(), l.f.X(c.x()) + len * d.x(), l.f.Y(c.y()) - len * d.y(),
              Paint{.stroke = ""});

@@ -228,7 +228,7 @@ BladeSpec parse_windio_blade(const YAML::Node& root, const std::string& source, 
     h.radius = 0.5 * ctx.number(hub["diameter"], "components.hub.diameter");
     if (hub["cone_angle"]) {
       const double c = ctx.number(hub["cone_angle"], "components.hub.cone_angle");
-      h.cone_deg = version == Version::V2 ? c : c * kRadToDeg;
+      h.cone_deg = version == Version::V2 ? c : rad_to_deg(c);
       h.cone_given = true;
     }
     out.hub = h;

@@ -87,7 +87,7 @@ struct ArcToS {
   }
   double operator()(double a) const {
     const Vector2d q = arc.at(a);
-    const double t = outer.twist_deg * kDeg;
+    const double t = deg_to_rad(outer.twist_deg);
     const Vector2d p((outer.pitch_axis - q.x()) * outer.chord, q.y() * outer.chord);
     const Vector2d x(std::cos(t) * p.x() - std::sin(t) * p.y(), std::sin(t) * p.x() + std::cos(t) * p.y());
     double s = curve.project(x);
@@ -202,7 +202,7 @@ private:
 
 double thickness_at(const WindioLayer& l, double r) { return l.thickness ? l.thickness.at(r) : l.n_plies.at(r) * l.ply_t; }
 bool thickness_covers(const WindioLayer& l, double r) { return l.thickness ? l.thickness.covers(r) : l.n_plies.covers(r); }
-double orientation_deg(const WindioLayer& l, double r) { return l.orientation ? l.orientation.at(r) * kRadToDeg : 0.0; }
+double orientation_deg(const WindioLayer& l, double r) { return l.orientation ? rad_to_deg(l.orientation.at(r)) : 0.0; }
 
 }  // namespace
 
@@ -217,7 +217,7 @@ SectionSpec windio_station(const YamlCtx& ctx, const WindioBlade& b, double r, i
   s.outer.kind = OuterKind::Airfoil;
   s.outer.chord = b.chord.at(r);
   const double twist = b.twist_rad.at(r);
-  s.outer.twist_deg = twist * kRadToDeg;
+  s.outer.twist_deg = rad_to_deg(twist);
   s.outer.pitch_axis = b.pitch_axis.at(r);
   s.outer.airfoil = station_airfoil(ctx, b.airfoil_positions, b.airfoils, r);
   const AirfoilArc arc(s.outer.airfoil, s.outer.chord);

@@ -23,7 +23,7 @@ std::vector<Vector3d> axis_points(const BladeModel& b) {
   std::vector<Vector3d> pts = b.reference_axis;
   if (pts.empty()) pts = {Vector3d(b.hub_radius, 0, 0), Vector3d(b.radius, 0, 0)};
   // Precone tilts the blade up (toward +Z) about the root point.
-  const double beta = b.precone_deg * kDeg;
+  const double beta = deg_to_rad(b.precone_deg);
   Matrix3d Ry;
   Ry << std::cos(beta), 0, -std::sin(beta), 0, 1, 0, std::sin(beta), 0, std::cos(beta);
   const Vector3d root = pts.front();
@@ -62,7 +62,7 @@ Matrix3d section_frame(const Vector3d& t, double twist_deg) {
   if (e2.norm() < 1e-6) throw InputError("", "blade.reference_axis", "axis parallel to the rotor axis");
   e2.normalize();
   const Vector3d e3 = e1.cross(e2);
-  const double a = twist_deg * kDeg;
+  const double a = deg_to_rad(twist_deg);
   Matrix3d C;
   C.col(0) = e1;
   C.col(1) = std::cos(a) * e2 + std::sin(a) * e3;

@@ -277,7 +277,9 @@ void spanwise_bands(const Summary& s, const Baseline& b, const fs::path& file) {
     const double ox = 20 + (i % cols) * pw, oy = 60 + (i / cols) * ph;
     const auto [ylo, yhi] = plot::padded(std::min(*std::min_element(lo.begin(), lo.end()), *std::min_element(base.begin(), base.end())),
                                            std::max(*std::max_element(hi.begin(), hi.end()), *std::max_element(base.begin(), base.end())), 0.08);
-    const Box box{ox + 62, oy + 24, pw - 82, ph - 75, 0.2, 1.02, ylo, yhi};
+    // r/R from 0.2 (or the innermost station, when further in: its band stays inside the frame) to 1.
+    const double r0 = std::min(0.2, *std::min_element(r.begin(), r.end()) - 0.03);
+    const Box box{ox + 62, oy + 24, pw - 82, ph - 75, r0, 1.02, ylo, yhi};
     svg.text(ox + 60, oy + 14, k.title, TextStyle{.size = 12, .bold = true});
     svg.axes(box, "r/R", k.unit, AxesStyle::compact(5, 5));
     std::vector<std::pair<double, double>> band, mean;

@@ -133,7 +133,7 @@ void disk(const std::filesystem::path& file, const std::string& title, const std
   const double dpsi = 360.0 / K;
   auto pt = [&](double rr, double psi) {
     // psi from the bottom, counterclockwise seen from above (right = 90 deg).
-    const double p = psi * kDeg;
+    const double p = deg_to_rad(psi);
     const double side = clockwise ? -1.0 : 1.0;  // advancing side on the right for counterclockwise
     return std::pair<double, double>(cx + side * Rpx * rr * std::sin(p), cy + Rpx * rr * std::cos(p));
   };

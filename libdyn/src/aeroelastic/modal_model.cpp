@@ -34,7 +34,7 @@ ModalModel build_modal_model(const BeamSystem& sys, double omega, const SteadyLo
                              const SteadyState* start) {
   ModalModel m;
   m.omega = omega;
-  m.collective = sys.collective_deg * kDeg;
+  m.collective = deg_to_rad(sys.collective_deg);
   m.pitch_spring = pitch_spring(sys);
   m.steady = solve_steady_state(sys, omega, opt.steady, start, nullptr, &loads);
   const InertiaMatrices in = inertia_at(sys, m.steady.q);

@@ -122,7 +122,7 @@ Phasor phasor(Complex z) { return Phasor{z.real(), -z.imag()}; }
 }  // namespace
 
 double Phasor::amplitude() const { return std::hypot(cos, sin); }
-double Phasor::phase_deg() const { return std::atan2(sin, cos) * kRadToDeg; }
+double Phasor::phase_deg() const { return rad_to_deg(std::atan2(sin, cos)); }
 
 AirframeModes airframe_without_rotor(const AirframeModel& m) {
   validate_airframe(m);
