@@ -55,7 +55,7 @@ sed 's/      filler: null/      filer: null/' "$src/layups/box_cus.yaml" > "$tmp
 "$cbm" section "$tmp/typo.yaml" -o "$tmp/typo" > /dev/null 2> "$tmp/e"
 check "unknown key: exit 0" test $? -eq 0
 check "unknown key: one warning" test "$(wc -l < "$tmp/e")" -eq 1
-check "unknown key: names file and path" grep -q "warning: .*typo.yaml: unknown key 'section.segments\[0\].filer' (ignored)" "$tmp/e"
+check "unknown key: names file, path, line and nearest key" grep -q "warning: .*typo.yaml: unknown key 'section.segments\[0\].filer' (line [0-9]*) (ignored; did you mean 'filler'?)" "$tmp/e"
 "$cbm" section "$src/layups/uh60a_r040.yaml" -o "$tmp/w" > /dev/null 2> "$tmp/e"
 check "shipped section: no warnings" test ! -s "$tmp/e"
 
@@ -78,7 +78,7 @@ expect_error "s outside [0, 1]" "$tmp/s.yaml" "s.yaml: section.segments\[0\].lay
 sed 's/, 1, .ply4./, 9, '"'"'ply4'"'"'/' "$base" > "$tmp/mat.yaml"
 expect_error "unknown material" "$tmp/mat.yaml" "unknown material '9'"
 sed 's/nu_23: 0.34}/nu_23: 0.34/' "$base" > "$tmp/yaml.yaml"
-expect_error "malformed yaml" "$tmp/yaml.yaml" "yaml.yaml: line [0-9]*, column [0-9]*"
+expect_error "malformed yaml" "$tmp/yaml.yaml" "yaml.yaml: line [0-9]*: "
 sed '/mesh_resolution/d' "$base" | sed 's/^section:/section:\n  mesh_resolution: 4/' > "$tmp/res.yaml"
 expect_error "mesh_resolution too small" "$tmp/res.yaml" "res.yaml: section.mesh_resolution"
 sed 's/polygon: .*/polygon: [[0, 0], [1, 1], [1, 0], [0, 1]]/' "$base" > "$tmp/bow.yaml"
