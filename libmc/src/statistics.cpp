@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cbm/error.hpp"
+#include "cbm/output_file.hpp"
 
 namespace cbm::mc {
 
@@ -128,10 +129,7 @@ void write_summary_json(const Summary& s, const std::filesystem::path& file, con
   j["outputs"] = std::move(outs);
   j["units"] = std::move(units);
   j["models"] = J::parse(models_json);
-  std::ofstream f(file);
-  if (!f) throw InputError(file.string(), "", "cannot write the summary");
-  f << j.dump(2) << '\n';
-  if (!f) throw InputError(file.string(), "", "cannot write the summary");
+  write_text_file(file, j.dump(2) + '\n');
 }
 
 }  // namespace cbm::mc

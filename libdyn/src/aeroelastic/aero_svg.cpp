@@ -14,6 +14,8 @@
 #include "cbm/dyn/aeroelastic.hpp"
 #include "cbm/dyn/manoeuvre.hpp"
 #include "cbm/error.hpp"
+#include "cbm/output_file.hpp"
+#include "cbm/core/constants.hpp"
 
 namespace cbm::dyn {
 namespace {
@@ -24,9 +26,7 @@ using plot::Svg;
 const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#17becf", "#7f7f7f", "#bcbd22"};
 
 void save(const Svg& s, const std::filesystem::path& file) {
-  std::ofstream f(file);
-  if (!f) throw InputError(file.string(), "output", "cannot be written");
-  f << s.str();
+  write_text_file(file, s.str());
 }
 
 struct Series {
@@ -138,7 +138,7 @@ void disk(const std::filesystem::path& file, const std::string& title, const std
   const double dpsi = 360.0 / K;
   auto pt = [&](double rr, double psi) {
     // psi from the bottom, counterclockwise seen from above (right = 90 deg).
-    const double p = psi * std::numbers::pi / 180.0;
+    const double p = deg_to_rad(psi);
     const double side = clockwise ? -1.0 : 1.0;  // advancing side on the right for counterclockwise
     return std::pair<double, double>(cx + side * Rpx * rr * std::sin(p), cy + Rpx * rr * std::cos(p));
   };

@@ -209,15 +209,7 @@ MarchResult march_to_periodic(const PeriodicProblem& pb, const Controls& c, doub
   const PeriodicSolution start = pb.initial(c, ct_guess);
   const FourierBasis& basis = pb.basis();
   const FourierBasis& xb = pb.inflow_basis();
-  // Fourier coefficients of samples at psi_j = 2 pi j / steps on a basis (cos and sin doubled).
-  auto harmonics = [&](const Eigen::MatrixXd& samples, const FourierBasis& fb) {
-    Eigen::MatrixXd E = Eigen::MatrixXd::Zero(samples.rows(), fb.size());
-    for (int j = 0; j < steps; ++j) {
-      const Eigen::RowVectorXd bj = fb.basis_at(2.0 * std::numbers::pi * j / steps);
-      for (int i = 0; i < fb.size(); ++i) E.col(i) += samples.col(j) * bj(i) * (i == 0 ? 1.0 : 2.0) / steps;
-    }
-    return E;
-  };
+
 
   MarchResult out;
   Eigen::MatrixXd prevE = Eigen::MatrixXd::Zero(n, basis.size());
@@ -231,7 +223,7 @@ MarchResult march_to_periodic(const PeriodicProblem& pb, const Controls& c, doub
       tau_mean += rm.tau() / steps;
       rm.step(c);
     }
-    const Eigen::MatrixXd E = harmonics(samples, basis);
+    const Eigen::MatrixXd E = basis.coefficients(samples);
     double change = 0.0;
     for (int i = 0; i < n; ++i) change = std::max(change, (E.row(i) - prevE.row(i)).cwiseAbs().maxCoeff() * scale(i));
     prevE = E;
@@ -245,7 +237,7 @@ MarchResult march_to_periodic(const PeriodicProblem& pb, const Controls& c, doub
       Eigen::MatrixXd X = Eigen::MatrixXd::Zero(nx, xb.size());
       if (nx) {
         if (b.inflow->dynamic())
-          X = harmonics(xsamples, xb);
+          X = xb.coefficients(xsamples);
         else
           X.col(0) = rm.x();
       }
