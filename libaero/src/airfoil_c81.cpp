@@ -44,6 +44,8 @@
 
 #include "cbm/aero/airfoil.hpp"
 #include "cbm/error.hpp"
+#include "cbm/output_file.hpp"
+#include "cbm/core/constants.hpp"
 
 namespace cbm::aero {
 namespace {
@@ -418,14 +420,31 @@ void write_values(std::string& out, const std::string& first, const std::vector<
 
 }  // namespace
 
+static void check_drag(const C81Table& t);  // below
+
 void validate(const C81Table& t) {
   check_coefficient(t.source, "cl", t.cl);
   check_coefficient(t.source, "cd", t.cd);
   check_coefficient(t.source, "cm", t.cm);
+  check_drag(t);
+}
+
+static void check_drag(const C81Table& t) {
+  // Profile drag is dissipation: a negative cd (a sign slip, a column shifted) would feed power into
+  // the rotor without a word. Zero is allowed (ideal-fluid test tables).
+  const C81Coefficient& cd = t.cd;
+  for (std::size_t i = 0; i < cd.alpha_deg.size(); ++i)
+    for (std::size_t j = 0; j < cd.mach.size(); ++j)
+      if (const double v = cd.values[i * cd.mach.size() + j]; v < 0.0)
+        throw InputError(t.source, "cd table",
+                         fmt::format("cd = {:g} at alpha {:g} deg, Mach {:g}: drag coefficients must not be negative", v,
+                                     cd.alpha_deg[i], cd.mach[j]));
 }
 
 C81Table read_c81(const std::filesystem::path& file) {
   const std::string src = file.string();
+  if (std::error_code ec; std::filesystem::is_directory(file, ec))
+    throw InputError(src, "", "is a directory, not a C81 table file");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(src, "", "cannot read the file");
   std::vector<std::string> lines;
@@ -443,6 +462,7 @@ C81Table read_c81(const std::filesystem::path& file) {
   C81Coefficient* coefficient[3] = {&t.cl, &t.cd, &t.cm};
   for (int k = 0; k < 3; ++k) r.read_coefficient(k, *coefficient[k]);
   r.finish();
+  check_drag(t);
   for (int k = 0; k < 3; ++k) coverage_warnings(src, kNames[k], *coefficient[k], t.warnings);
   return t;
 }
@@ -468,10 +488,7 @@ void write_c81(const std::filesystem::path& file, const C81Table& t) {
     for (std::size_t i = 0; i < c[k]->alpha_deg.size(); ++i)
       write_values(out, field(c[k]->alpha_deg[i]), c[k]->values, i * nm, 1, nm);
   }
-  std::ofstream os(file, std::ios::binary);
-  if (!os) throw InputError(dst, "", "cannot write the file");
-  os << out;
-  if (!os) throw InputError(dst, "", "writing failed");
+  write_text_file(file, out);
 }
 
 double lookup(const C81Coefficient& c, double alpha_deg, double mach) {
@@ -519,7 +536,7 @@ AirfoilCoefficients coefficients(const C81Table& t, double alpha_rad, double mac
   if (!std::isfinite(alpha_rad) || !std::isfinite(mach) || mach < 0.0)
     throw NumericalError(
         fmt::format("{}: alpha = {} rad, Mach = {}: need finite alpha and Mach >= 0", t.source, alpha_rad, mach));
-  const double a = wrap_angle(alpha_rad) * (180.0 / std::numbers::pi);
+  const double a = wrap_angle(alpha_rad) * kRadToDeg;
   return {lookup(t.cl, a, mach), lookup(t.cd, a, mach), lookup(t.cm, a, mach)};
 }
 

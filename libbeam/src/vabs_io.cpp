@@ -9,6 +9,7 @@
 #include <string_view>
 #include <type_traits>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -18,6 +19,7 @@
 #include <fmt/format.h>
 
 #include "cbm/error.hpp"
+#include "cbm/output_file.hpp"
 
 namespace cbm::beam {
 namespace {
@@ -298,6 +300,8 @@ SectionMesh read_vabs(std::istream& in, const std::string& source) {
 }
 
 SectionMesh read_vabs(const std::string& path) {
+  // A directory opens as a stream on Linux and reads as an empty file.
+  if (std::error_code ec; std::filesystem::is_directory(path, ec)) throw InputError(path, "file", "is a directory, not a VABS input file");
   std::ifstream in(path);
   if (!in) throw InputError(path, "file", "cannot be opened");
   SectionMesh m = read_vabs(in, path);
@@ -378,9 +382,9 @@ void write_vabs(const SectionMesh& mesh, std::ostream& out, VabsFormat format) {
 }
 
 void write_vabs(const SectionMesh& mesh, const std::string& path, VabsFormat format) {
-  std::ofstream out(path);
-  if (!out) throw InputError(path, "file", "cannot be written");
+  std::ofstream out = open_output(path);
   write_vabs(mesh, out, format);
+  close_output(out, path);
 }
 
 }  // namespace cbm::beam

@@ -4,14 +4,18 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <string_view>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "blade_common.hpp"
 #include "layup_yaml.hpp"
 #include "windio_reader.hpp"
+#include "cbm/core/constants.hpp"
 
 namespace cbm::section {
 namespace {
@@ -52,6 +56,18 @@ std::string fmt_number(double v) {
   return buf;
 }
 
+/// SONATA twist is in radians; real blades twist by less than 45 deg (0.79 rad) from root to tip
+/// (helicopters -8..-18 deg, wind turbines up to about 20 deg). A table beyond that is most likely in
+/// degrees, and would be read as rotations of tens of radians: legal, but said.
+void warn_degree_twist(const YamlCtx& ctx, const detail::Table& twist, const std::string& path) {
+  constexpr double kLargestTwist = std::numbers::pi / 4;  // [rad]
+  double worst = 0.0;
+  for (double v : twist.values) worst = std::max(worst, std::abs(v));
+  if (worst > kLargestTwist)
+    ctx.warn(fmt::format("{}: {}: values up to {} rad ({:.0f} deg): SONATA twist is in radians, these look like degrees", ctx.source, path,
+                         fmt_number(worst), worst * 180.0 / std::numbers::pi));
+}
+
 BladeSpec parse_sonata_blade(const YAML::Node& root, const std::string& source, const BladeReadOptions& options) {
   BladeSpec blade;
   YamlCtx ctx{source, &blade.warnings};
@@ -73,6 +89,7 @@ BladeSpec parse_sonata_blade(const YAML::Node& root, const std::string& source, 
   ctx.check_keys(shape, sp, kShapeKeys, kShapeIgnored);
   const detail::Table chord = detail::table(ctx, shape, "chord", sp);
   const detail::Table twist = detail::table(ctx, shape, "twist", sp);
+  warn_degree_twist(ctx, twist, sp + ".twist");
   const detail::Table pitch = detail::table(ctx, shape, "pitch_axis", sp);
   blade.axis = detail::read_blade_axis(ctx, shape, sp);
   const detail::AirfoilPositions afp = detail::read_airfoil_positions(ctx, shape, sp);
@@ -87,6 +104,13 @@ BladeSpec parse_sonata_blade(const YAML::Node& root, const std::string& source, 
     const std::string p = ip + ".sections[" + std::to_string(k) + "]";
     positions.push_back(ctx.number(ctx.require(sections[k], "position", p), p + ".position"));
   }
+  // Two sections at one position would be meshed and solved, and the blade's exports (Dymore,
+  // BeamDyn: strictly increasing stations) would fail only after all the work: refused here.
+  for (std::size_t k = 0; k < positions.size(); ++k)
+    for (std::size_t j = 0; j < k; ++j)
+      if (std::abs(positions[k] - positions[j]) <= kStationMatch)
+        ctx.fail(ip + ".sections[" + std::to_string(k) + "].position",
+                 fmt::format("{} is the position of sections[{}] too: one section per position", fmt_number(positions[k]), j));
   // Requested stations (FORMATS.md section 5): a SONATA file describes a layup only at its sections,
   // so each requested r must be one of them.
   std::vector<char> wanted(sections.size(), options.stations.empty() ? 1 : 0);
@@ -113,7 +137,7 @@ BladeSpec parse_sonata_blade(const YAML::Node& root, const std::string& source, 
     s.name = detail::station_name(blade.name, st.r);
     s.outer.kind = OuterKind::Airfoil;
     s.outer.chord = chord.at(st.r);
-    s.outer.twist_deg = twist.at(st.r) * 180.0 / std::numbers::pi;  // SONATA twist is in rad
+    s.outer.twist_deg = rad_to_deg(twist.at(st.r));  // SONATA twist is in rad
     s.outer.pitch_axis = pitch.at(st.r);
     s.outer.airfoil = detail::station_airfoil(ctx, afp, airfoils, st.r);
     detail::parse_section_block(ctx, sections[k], p, s, materials);
@@ -134,12 +158,18 @@ BladeSpec parse_blade(const std::string& text, const std::string& source, const 
   if (!root.IsMap()) throw InputError(source, "", "a blade file is a mapping");
   for (double r : options.stations)
     if (!(r >= 0.0 && r <= 1.0)) throw InputError(source, "--stations", "r/R = " + fmt_number(r) + " outside [0, 1]");
+  // Two stations at one r would be meshed twice and break the exports' increasing stations at the end.
+  for (std::size_t k = 0; k < options.stations.size(); ++k)
+    for (std::size_t j = 0; j < k; ++j)
+      if (std::abs(options.stations[k] - options.stations[j]) <= kStationMatch)
+        throw InputError(source, "--stations", "r/R = " + fmt_number(options.stations[k]) + " is given twice");
   // windIO describes the layup by layers on arc grids; SONATA by sections (FORMATS.md section 2).
   if (detail::is_windio_blade(root)) return detail::parse_windio_blade(root, source, options);
   return parse_sonata_blade(root, source, options);
 }
 
 BladeSpec read_blade(const std::string& path, const BladeReadOptions& options) {
+  if (std::error_code ec; std::filesystem::is_directory(path, ec)) throw InputError(path, "", "is a directory, not a blade file");
   std::ifstream f(path);
   if (!f) throw InputError(path, "", "cannot open blade file");
   std::stringstream ss;

@@ -277,6 +277,23 @@ struct Rd {
     f.trim = trim(n["trim"]);
     return f;
   }
+
+  ManoeuvreSpec manoeuvre(const YAML::Node& n) const {
+    ManoeuvreSpec m;
+    if (!n.IsMap()) fail("manoeuvre", "expected a mapping (duration_s, t_s and the histories)");
+    m.duration_s = required(n, "duration_s", "manoeuvre");
+    m.t_s = list(n["t_s"], "manoeuvre.t_s");
+    auto history = [&](const char* key) {
+      return n[key] ? list(n[key], fmt::format("manoeuvre.{}", key)) : std::vector<double>{};
+    };
+    m.pitch_rate_deg_s = history("pitch_rate_deg_s");
+    m.load_factor = history("load_factor");
+    m.theta0_deg = history("theta0_deg");
+    m.theta1c_deg = history("theta1c_deg");
+    m.theta1s_deg = history("theta1s_deg");
+    validate(m, y.file());
+    return m;
+  }
 };
 
 }  // namespace
@@ -288,12 +305,12 @@ bool has_aero_blocks(const YAML::Node& doc) {
 }
 
 const std::vector<std::string>& aero_keys() {
-  static const std::vector<std::string> k{"aero", "air", "inflow", "hover", "flight", "rotation", "gravity"};
+  static const std::vector<std::string> k{"aero", "air", "inflow", "hover", "flight", "rotation", "gravity", "manoeuvre"};
   return k;
 }
 
 void declare_aero_keys(KeySchema& s) {
-  s.add("", {"aero", "air", "inflow", "hover", "flight", "rotation", "gravity"});
+  s.add("", {"aero", "air", "inflow", "hover", "flight", "rotation", "gravity", "manoeuvre"});
   s.add("aero", {"chord", "twist", "pitch_axis", "root_cutout", "airfoils", "tip_loss", "compressibility", "unsteady"});
   s.add("aero.chord", {"r", "m"});
   s.add("aero.twist", {"r", "deg"});
@@ -307,6 +324,7 @@ void declare_aero_keys(KeySchema& s) {
   s.add("flight", {"mu", "speed", "shaft_deg", "trim"});
   s.add("flight.trim", {"type", "ct", "roll_Nm", "pitch_Nm", "weight_N", "drag_area_m2", "controls"});
   s.add("flight.trim.controls", {"theta0_deg", "theta1c_deg", "theta1s_deg"});
+  s.add("manoeuvre", {"duration_s", "t_s", "pitch_rate_deg_s", "load_factor", "theta0_deg", "theta1c_deg", "theta1s_deg"});
 }
 
 std::optional<double> read_gravity(const YAML::Node& doc, const StrictYaml& y) {
@@ -334,7 +352,10 @@ void read_aero_blocks(const YAML::Node& doc, const StrictYaml& y, const fs::path
     in.air.speed_of_sound = rd.number_or(a, "speed_of_sound", "air", in.air.speed_of_sound);
     if (!(in.air.density > 0)) rd.fail("air.density", "must be positive");
     if (!(in.air.speed_of_sound > 0)) rd.fail("air.speed_of_sound", "must be positive");
+    out.aero_defaults.density = !a["density"];
+    out.aero_defaults.speed_of_sound = !a["speed_of_sound"];
   } else {
+    out.aero_defaults.density = out.aero_defaults.speed_of_sound = true;
     rd.warn("air: not given: ISA sea level is used (density 1.225 kg/m^3, speed of sound 340.3 m/s)");
   }
   if (doc["inflow"]) {
@@ -345,8 +366,18 @@ void read_aero_blocks(const YAML::Node& doc, const StrictYaml& y, const fs::path
       in.wake = rd.wake(doc["inflow"], out.rotor.blades, in.lifting_line.chord_m.at(rc.empty() ? 1.0 : rc.back()) / R);
     }
   } else rd.warn("inflow: not given: uniform momentum inflow is used");
+  out.aero_defaults.inflow = !doc["inflow"];
+  const YAML::Node ab = doc["aero"];
+  out.aero_defaults.tip_loss = !ab["tip_loss"];
+  out.aero_defaults.compressibility = !ab["compressibility"];
+  out.aero_defaults.unsteady = !ab["unsteady"];
+  out.aero_defaults.gravity = !doc["gravity"];
   if (doc["hover"]) out.hover = rd.hover(doc["hover"]);
   if (doc["flight"]) out.flight = rd.flight(doc["flight"]);
+  if (doc["manoeuvre"]) {
+    if (!doc["flight"]) rd.fail("manoeuvre", "needs the flight block (the trimmed condition it starts from)");
+    out.manoeuvre = rd.manoeuvre(doc["manoeuvre"]);
+  }
   if (const YAML::Node r = doc["rotation"]) {
     const std::string v = rd.word(r, "rotation");
     if (v == "clockwise") in.clockwise = true;

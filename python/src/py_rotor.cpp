@@ -5,6 +5,8 @@
 #include <fmt/format.h>
 #include <pybind11/stl.h>
 
+#include "cbm/rotor/aero_outputs.hpp"
+#include "cbm/rotor/input_checks.hpp"
 #include "py_common.hpp"
 
 namespace cbm::python {
@@ -68,6 +70,9 @@ dyn::TrimSpec trim_from_dict(const py::dict& d) {
 }
 
 RotorModesOptions modes_options(const Rotor& r, std::optional<int> modes, int elements) {
+  // As the CLI's --modes and --elements (0 would mean "the file's" inside).
+  if (modes) check_count(*modes, 1, 100000, "modes");
+  check_count(elements, 1, kMaxElements, "elements");
   RotorModesOptions o;
   o.modes = modes.value_or(0);
   o.elements = elements;
@@ -90,10 +95,11 @@ void bind_rotor(py::module_& m) {
   m.def(
       "analyse_blade",
       [](const std::string& path, int jobs) {
+        check_jobs(jobs, "jobs");
         AnalysedBlade b;
         {
           py::gil_scoped_release release;
-          b = analyse_blade(path, std::max(1, jobs));
+          b = analyse_blade(path, jobs);
         }
         std::vector<Station> out;
         for (AnalysedStation& s : b.stations) {
@@ -145,7 +151,7 @@ void bind_rotor(py::module_& m) {
             std::vector<std::string> warnings;
             {
               py::gil_scoped_release release;
-              const ModesAnalysis a = analyse_modes(model(r), rpm.value_or(-1.0), modes_options(r, modes, elements));
+              const ModesAnalysis a = analyse_modes(model(r), rpm, modes_options(r, modes, elements));
               warnings = a.warnings;
               text = dyn::modes_json(a.modes);
             }
@@ -195,7 +201,7 @@ void bind_rotor(py::module_& m) {
             std::string text;
             {
               py::gil_scoped_release release;
-              text = dyn::hover_json(analyse_hover(*r.analysis, spec));
+              text = hover_document(*r.analysis, analyse_hover(*r.analysis, spec));
             }
             return json_to_python(text);
           },
@@ -215,7 +221,7 @@ void bind_rotor(py::module_& m) {
             std::string text;
             {
               py::gil_scoped_release release;
-              text = dyn::flight_json(analyse_flight(*r.analysis, spec));
+              text = flight_document(*r.analysis, analyse_flight(*r.analysis, spec));
             }
             return json_to_python(text);
           },
@@ -223,16 +229,38 @@ void bind_rotor(py::module_& m) {
           "Trimmed forward flight, as `cbm flight`: advance ratio mu [-], shaft angle shaft_deg [deg] (positive nose up), "
           "trim a dict of the rotor file's flight.trim keys ({'type': 'wind_tunnel', 'ct': 0.0064}, ...); None keeps the "
           "rotor file's. Returns the flight.json document (FORMATS.md section 7) as a dict (converged: false when the "
-          "trim did not converge). Releases the GIL.");
+          "trim did not converge). Releases the GIL.")
+      .def(
+          "manoeuvre",
+          [](const Rotor& r, int steps_per_rev, int lead_in) {
+            aeroelastic_inputs(*r.analysis, "manoeuvre");
+            if (!r.analysis->flight) throw InputError(r.path, "flight", "missing (the trimmed condition the manoeuvre starts from)");
+            if (!r.analysis->manoeuvre) throw InputError(r.path, "manoeuvre", "missing (duration_s, t_s and the histories)");
+            if (steps_per_rev < 36 || steps_per_rev > 3600) throw InputError(r.path, "steps_per_rev", "must lie in 36..3600");
+            if (lead_in < 0 || lead_in > 200) throw InputError(r.path, "lead_in", "must lie in 0..200 revolutions");
+            dyn::ManoeuvreOptions mo;
+            mo.steps_per_rev = steps_per_rev;
+            mo.lead_in_revolutions = lead_in;
+            std::string text;
+            {
+              py::gil_scoped_release release;
+              text = dyn::manoeuvre_json(analyse_manoeuvre(*r.analysis, *r.analysis->flight, *r.analysis->manoeuvre, {}, mo));
+            }
+            return json_to_python(text);
+          },
+          py::kw_only(), py::arg("steps_per_rev") = 360, py::arg("lead_in") = 3,
+          "The rotor file's manoeuvre from its trimmed flight, as `cbm manoeuvre`: the manoeuvre.json document "
+          "(FORMATS.md section 7) as a dict. Releases the GIL.");
 
   m.def(
       "read_rotor",
       [](const std::string& path, int jobs) {
+        check_jobs(jobs, "jobs");
         Rotor r;
         r.path = path;
         {
           py::gil_scoped_release release;
-          r.analysis = std::make_shared<const RotorAnalysis>(read_rotor(path, std::max(1, jobs)));
+          r.analysis = std::make_shared<const RotorAnalysis>(read_rotor(path, jobs));
         }
         return r;
       },
