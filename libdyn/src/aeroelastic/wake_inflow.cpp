@@ -189,10 +189,6 @@ PeriodicSolution WakeCoupling::couple(const PeriodicProblem& pb, PeriodicSolutio
       }
       set_field(f_new);
       next = pb.solve(s, true);
-      if (std::getenv("CBM_WAKE_DEBUG"))
-        std::fprintf(stderr, "wake it %d: ct %.5f, inflow step %.3g x %.3g, change %.3g, gamma change %.3g, geometry %.3g R; "
-                     "periodic %s in %d (residual %.2g)\n", it, w.ct, proposed, damping, change, gamma_change,
-                     w.residuals.geometry, next.converged ? "converged" : "FAILED", next.iterations, next.residual);
       if (next.converged || back == kBackoffs) break;
       damping = std::max(kMinDamping * kMinDamping, 0.25 * damping);
     }
