@@ -10,6 +10,7 @@
 
 #include "blade_loads.hpp"
 #include "cbm/core/constants.hpp"
+#include "cbm/core/fourier.hpp"
 #include "cbm/dyn/aeroelastic.hpp"
 #include "cbm/error.hpp"
 #include "flight_context.hpp"
@@ -38,21 +39,10 @@ namespace {
 
 using namespace detail;
 
-/// Harmonics 0..nmax of samples taken at psi_k = 2 pi k / K.
+/// Harmonics 0..nmax of samples taken at psi_k = 2 pi k / K (libcore's, as the output type).
 HarmonicSet harmonics_of(const std::vector<double>& v, int nmax) {
-  const int K = static_cast<int>(v.size());
-  HarmonicSet h;
-  h.cos.assign(static_cast<std::size_t>(nmax + 1), 0.0);
-  h.sin.assign(static_cast<std::size_t>(nmax + 1), 0.0);
-  for (int k = 0; k < K; ++k) {
-    const double p = 2.0 * std::numbers::pi * k / K;
-    for (int n = 0; n <= nmax; ++n) {
-      const double w = n == 0 ? 1.0 / K : 2.0 / K;
-      h.cos[static_cast<std::size_t>(n)] += w * v[static_cast<std::size_t>(k)] * std::cos(n * p);
-      h.sin[static_cast<std::size_t>(n)] += w * v[static_cast<std::size_t>(k)] * std::sin(n * p);
-    }
-  }
-  return h;
+  Harmonics h = cbm::harmonics_of(v, nmax);
+  return {std::move(h.cos), std::move(h.sin)};
 }
 
 /// d^2 eta / dpsi^2 of a solution at psi.
