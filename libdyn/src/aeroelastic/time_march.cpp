@@ -11,9 +11,12 @@ namespace cbm::dyn::detail {
 namespace {
 
 constexpr int kBladeNewton = 8;  // Newton iterations of one blade's step
+constexpr int kSlowNewton = 5;   // iterations beyond which the blade's Jacobian is refreshed
 // Scaled displacement change (over R) that ends a blade's Newton, and the change of blades and
 // inflow that ends the sweeps: far below the step's own error (O(h^2), ~1e-5 at 1 deg steps) and
-// the march's convergence measures (1e-7), so the iterations add nothing to the error.
+// the march's convergence measures (1e-7), so the iterations add nothing to the error. (1e-10
+// would leave the UH-60A pull-up's hub loads within 1e-9 of the thrust and save a fifth of its
+// time, but a periodic march then repeats to only 1e-8 of the thrust from one revolution to the next.)
 constexpr double kBladeStepTolerance = 1e-12;
 constexpr double kSweepTolerance = 1e-10;
 constexpr double kInflowStepFraction = 1e-7;  // finite-difference step of the inflow Jacobians [-]
@@ -65,6 +68,7 @@ RotorMarch::RotorMarch(const PeriodicProblem& pb, const Controls& c, double ct_g
   deta_ = eta_;
   dd_ = eta_;
   lu_.resize(static_cast<std::size_t>(N_));
+  stale_.assign(static_cast<std::size_t>(N_), 1);
   // Every blade's unsteady sections march with it: each evaluation of a step starts again from the
   // states at the step's start; they move on when the step is done.
   if (sections)
@@ -81,6 +85,7 @@ void RotorMarch::start_from(const PeriodicSolution& s) {
     if (k == 0 && nx_) x_ = st.x;
   }
   x_rate_.resize(0);
+  x_rate_last_.resize(0);
   initial_accelerations();
 }
 
@@ -108,6 +113,7 @@ void RotorMarch::initial_accelerations() {
   for (int k = 0; k < static_cast<int>(marching_.size()); ++k)
     marching_[static_cast<std::size_t>(k)].start(station_flows(b_, state(k)));
   tau_ = Eigen::VectorXd::Zero(nx_);
+  dd_last_.clear();  // a new start: no history for the predictors
   for (int k = 0; k < N_; ++k) {
     const auto kk = static_cast<std::size_t>(k);
     const InstantResult r = evaluate(b_, state(k), false);
@@ -125,22 +131,28 @@ void RotorMarch::step(const Controls& c1, const HubMotion* motion1) {
   const double psi1 = psi_ + h;
   auto accel_residual = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& e, const Eigen::VectorXd& de,
                             const Eigen::VectorXd& Q) { return W * W * a + W * m.D * de + m.lambda.cwiseProduct(e) - Q; };
+  // Predictors: the accelerations and the inflow rate extrapolated linearly from the last two steps
+  // (the blades' Newton then starts an order of h closer, and a staggered step, max_sweeps = 1, sees
+  // the inflow to O(h^3) instead of O(h^2)).
   std::vector<Eigen::VectorXd> a(dd_), e1(static_cast<std::size_t>(N_)), de1(static_cast<std::size_t>(N_));
+  if (dd_last_.size() == dd_.size())
+    for (std::size_t k = 0; k < a.size(); ++k) a[k] += dd_[k] - dd_last_[k];
   auto newmark = [&](std::size_t k) {
     e1[k] = eta_[k] + h * deta_[k] + 0.25 * h * h * (dd_[k] + a[k]);
     de1[k] = deta_[k] + 0.5 * h * (dd_[k] + a[k]);
   };
-  // Inflow predictor: the last step's rate carried on (the sweeps then start near the answer).
   Eigen::VectorXd x1 = x_, tau1 = tau_;
-  if (nx_ && inflow.dynamic() && x_rate_.size() == nx_) x1 += h * x_rate_;
+  if (nx_ && inflow.dynamic() && x_rate_.size() == nx_)
+    x1 += x_rate_last_.size() == nx_ ? Eigen::VectorXd(h * (2.0 * x_rate_ - x_rate_last_)) : Eigen::VectorXd(h * x_rate_);
   for (int sweep = 0; sweep < o_.max_sweeps; ++sweep) {
     tau1.setZero();
     for (int k = 0; k < N_; ++k) {
       const auto kk = static_cast<std::size_t>(k);
-      const bool refresh = j_ % o_.jacobian_every == 0 && sweep == 0;
+      const bool refresh = sweep == 0 && (stale_[kk] || j_ % o_.jacobian_every == 0);
       Eigen::VectorXd F_last;  // the inflow forcing of the last evaluation
       bool settled = false;
-      for (int it = 0; it < kBladeNewton; ++it) {
+      int it = 0;
+      for (; it < kBladeNewton; ++it) {
         newmark(kk);
         const InstantResult r = evaluate(b_, state_at(k, psi1, e1[kk], de1[kk], x1, c1, motion1), refresh && it == 0);
         F_last = r.F;
@@ -157,6 +169,8 @@ void RotorMarch::step(const Controls& c1, const HubMotion* motion1) {
           break;
         }
       }
+      // A Jacobian that converges slowly is refreshed at the next step, whatever the schedule.
+      stale_[kk] = !settled || it >= kSlowNewton;
       newmark(kk);
       // Settled: the last evaluation's state is the step's to within the tolerance, and so is its
       // forcing; otherwise evaluate again at the final state.
@@ -179,10 +193,11 @@ void RotorMarch::step(const Controls& c1, const HubMotion* motion1) {
     const auto kk = static_cast<std::size_t>(k);
     eta_[kk] = e1[kk];
     deta_[kk] = de1[kk];
-    dd_[kk] = a[kk];
     if (!marching_.empty()) marching_[kk].commit();
   }
-  if (nx_) x_rate_ = (x1 - x_) / h;
+  dd_last_ = std::move(dd_);
+  dd_ = std::move(a);
+  if (nx_) x_rate_last_ = std::move(x_rate_), x_rate_ = (x1 - x_) / h;
   x_ = x1;
   tau_ = tau1;
   c_ = c1;

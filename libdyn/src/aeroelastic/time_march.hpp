@@ -18,10 +18,14 @@ struct TimeMarchOptions {
   int steps_per_rev = 360;
   int max_revolutions = 300;
   double tolerance = 1e-7;
-  int jacobian_every = 8;  // steps between refreshes of each blade's aerodynamic Jacobian
+  /// Steps between refreshes of each blade's aerodynamic Jacobian (the quasi-steady one, so the Newton
+  /// of a step converges linearly however fresh it is; on the UH-60A pull-up every 8 steps costs 9 %
+  /// more time than every 32, with the same iterations); a blade whose Newton needed many iterations
+  /// refreshes its Jacobian at the next step.
+  int jacobian_every = 32;
   /// Gauss-Seidel sweeps blades <-> dynamic inflow per step, at most; 1: staggered (the blades with
-  /// the inflow extrapolated from the last step, then the inflow with their forcing), second order
-  /// like the step, at a quarter of the cost.
+  /// the inflow extrapolated from the last steps, then the inflow with their forcing), second order
+  /// like the step, at a fraction of the cost.
   int max_sweeps = 20;
 };
 
@@ -64,9 +68,12 @@ class RotorMarch {
   Controls c_;
   const HubMotion* motion_ = nullptr;
   std::vector<Eigen::VectorXd> eta_, deta_, dd_;
+  std::vector<Eigen::VectorXd> dd_last_;  // the accelerations of the step before (predictor); empty: none
   std::vector<Eigen::PartialPivLU<Eigen::MatrixXd>> lu_;
+  std::vector<char> stale_;  // per blade: refresh the Jacobian at the next step
   Eigen::VectorXd x_, tau_;
   Eigen::VectorXd x_rate_;               // dx/dpsi of the last step (the inflow predictor)
+  Eigen::VectorXd x_rate_last_;          // of the step before
   std::vector<MarchSections> marching_;  // every blade's unsteady sections (empty: quasi-steady)
 };
 

@@ -41,8 +41,11 @@ struct ManoeuvreOptions {
   double lead_in_tolerance = 1e-6;  // change of the harmonics between revolutions that ends the lead-in
   int output_every = 2;             // steps between outputs
   /// Blades <-> dynamic inflow iterations per step; 1: staggered, the inflow extrapolated from the
-  /// last step for the blades and then stepped with their forcing (time_march.hpp).
-  int inflow_sweeps = 2;
+  /// last steps for the blades and then stepped with their forcing (time_march.hpp). Measured on the
+  /// UH-60A pull-up (docs/aeroelastic.md): the staggered step moves the hub loads by 1e-4 of the
+  /// thrust from the sweeps' converged answer, a fifth of what halving the 1 deg step moves them
+  /// (8e-4), at half the cost of two sweeps.
+  int inflow_sweeps = 1;
 };
 
 struct ManoeuvreSeries {
