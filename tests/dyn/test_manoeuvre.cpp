@@ -10,6 +10,8 @@
 //    revolution to the next (1e-9 T) and equal the time-marched trimmed flight's within the step error
 //    (a rigid flapping blade, one mode: the march has no numerical damping, so an elastic mode's
 //    start-up transient would ring on in vacuo-like stiff blades and show in the in-plane forces).
+//  - Staggered inflow step: its coupling error against the iterated sweeps is second order, of the
+//    step error's size.
 //  - Bad histories: one-line errors naming the key.
 #include <cmath>
 #include <cstdio>
@@ -146,6 +148,52 @@ TEST(Manoeuvre, ConstantHistoriesContinueTheTrimmedFlight) {
   EXPECT_NEAR(fz, tm.hub_fixed.c[2].cos[0], 1e-4 * T);
   EXPECT_NEAR(fx, tm.hub_fixed.c[0].cos[0], 1e-4 * T);
   EXPECT_NEAR(fz, T, 1e-3 * T);  // the harmonic balance's, within the two methods' difference
+}
+
+// The staggered blade-inflow step (one sweep, ManoeuvreOptions' default) against the sweeps iterated
+// to convergence, on a pull-up with dynamic inflow: its error is second order in the step like the
+// step's own (it falls about fourfold when the step is halved) and of the step error's size or below
+// (measured here: 1.1 times the error of the iterated march at 180 against 360 steps a revolution,
+// falling 4.1-fold at 360; on the UH-60A pull-up a fifth of the step error, docs/aeroelastic.md).
+TEST(Manoeuvre, StaggeredInflowStepIsSecondOrder) {
+  AeroRotor r = test::offset_rotor(8.0, -8.0, 0.05, InflowKind::PittPeters, 4);
+  FlightSpec f = hover_controls(0.2);
+  f.trim.theta0_deg = 8.0, f.trim.theta1s_deg = -3.0;
+  AeroelasticOptions o;
+  o.elements = 8;
+  o.modes = 1;
+  ManoeuvreSpec m;
+  m.duration_s = 0.4;
+  m.t_s = {0.0, 0.1, 0.4};
+  m.pitch_rate_deg_s = {0.0, 10.0, 10.0};
+  m.load_factor = {1.0, 1.5, 1.5};
+  m.theta0_deg = {8.0, 10.0, 10.0};
+  auto run = [&](int sweeps, int steps) {
+    ManoeuvreOptions mo;
+    mo.lead_in_revolutions = 2;
+    mo.inflow_sweeps = sweeps;
+    mo.steps_per_rev = steps;
+    mo.output_every = steps / 180;
+    return analyse_manoeuvre(r, r.in, f, m, o, mo);
+  };
+  const ManoeuvreResult staggered = run(1, 180), iterated = run(50, 180);
+  const ManoeuvreResult staggered_fine = run(1, 360), fine = run(50, 360);
+  ASSERT_EQ(staggered.t_s.size(), iterated.t_s.size());
+  ASSERT_EQ(fine.t_s.size(), iterated.t_s.size());
+  double coupling = 0.0, coupling_fine = 0.0, step = 0.0, T = 0.0;
+  for (std::size_t k = 0; k < iterated.t_s.size(); ++k) {
+    ASSERT_NEAR(fine.t_s[k], iterated.t_s[k], 1e-12);
+    coupling = std::max(coupling, std::abs(staggered.hub_loads[2][k] - iterated.hub_loads[2][k]));
+    coupling_fine = std::max(coupling_fine, std::abs(staggered_fine.hub_loads[2][k] - fine.hub_loads[2][k]));
+    step = std::max(step, std::abs(fine.hub_loads[2][k] - iterated.hub_loads[2][k]));
+    T = std::max(T, std::abs(iterated.hub_loads[2][k]));
+  }
+  std::printf(
+      "staggered inflow step: Fz %.2e T from the iterated sweeps at 180 steps, %.2e T at 360 (ratio %.2f); the step's own "
+      "error %.2e T\n",
+      coupling / T, coupling_fine / T, coupling / coupling_fine, step / T);
+  EXPECT_GT(coupling / coupling_fine, 3.0);  // second order: 4 in the limit
+  EXPECT_LT(coupling, 2.0 * step);
 }
 
 TEST(Manoeuvre, BadHistoriesNameTheKey) {
