@@ -169,30 +169,55 @@ UnsteadyCoefficients UnsteadyAirfoil::evaluate(const UnsteadyState& s) const {
   return m.evaluate(s, m.constants(s.input.mach), m.polar.attached(s.input.mach));
 }
 
-UnsteadyCoefficients UnsteadyAirfoil::step(UnsteadyState& state, const SectionInput& next_in, double dt) const {
+namespace {
+
+/// What a step leaves for the coefficients at its end: whether it restarted from the steady state
+/// (the static region), else the constants, attached-flow properties and loads it used.
+struct Stepped {
+  bool restarted = false;
+  StepConstants k;
+  AttachedProperties p;
+  AttachedLoads a;
+};
+
+Stepped advance_state(const UnsteadyAirfoil::Impl& m, UnsteadyState& state, const SectionInput& next_in, double dt) {
   check_input(next_in);
   if (!(dt > 0.0) || !std::isfinite(dt))
     throw NumericalError(fmt::format("unsteady airfoil: time step {} s must be positive", dt));
-  const Impl& m = *impl_;
+  Stepped out;
   SectionInput next = next_in;
   next.alpha = wrap_angle(next.alpha);
   if (m.model == UnsteadyModel::QuasiSteady || unsteady_weight(next.alpha, next.speed) == 0.0 ||
       unsteady_weight(state.input.alpha, state.input.speed) == 0.0) {
     // Static region at either end of the step (file header): restart from the steady state.
     state = m.initial(next);
-    return m.evaluate(state, m.constants(next.mach), m.polar.attached(next.mach));
+    out.restarted = true;
+    return out;
   }
   const UnsteadyState prev = state;
   state.input = next;
   state.alpha_rate = wrap_angle(next.alpha - prev.input.alpha) / dt;
   state.q_rate = (next.pitch_rate - prev.input.pitch_rate) / dt;
   const double ds = (prev.input.speed + next.speed) * dt / m.chord;  // semichords: 2 V_mean dt / c
-  const StepConstants k = m.constants(next.mach);
-  const AttachedProperties p = m.polar.attached(next.mach);
-  advance_attached(m.model, state, ds, dt, k, m.chord, m.speed_of_sound);
-  const AttachedLoads a = attached_loads(m.model, state, k, p, m.chord, m.speed_of_sound);
-  if (m.model == UnsteadyModel::LeishmanBeddoes) advance_separation(state, prev, ds, k, p, a, m.polar);
-  return m.evaluate(state, k, p, &a);
+  out.k = m.constants(next.mach);
+  out.p = m.polar.attached(next.mach);
+  advance_attached(m.model, state, ds, dt, out.k, m.chord, m.speed_of_sound);
+  out.a = attached_loads(m.model, state, out.k, out.p, m.chord, m.speed_of_sound);
+  if (m.model == UnsteadyModel::LeishmanBeddoes) advance_separation(state, prev, ds, out.k, out.p, out.a, m.polar);
+  return out;
+}
+
+}  // namespace
+
+UnsteadyCoefficients UnsteadyAirfoil::step(UnsteadyState& state, const SectionInput& next, double dt) const {
+  const Impl& m = *impl_;
+  const Stepped r = advance_state(m, state, next, dt);
+  if (r.restarted) return m.evaluate(state, m.constants(state.input.mach), m.polar.attached(state.input.mach));
+  return m.evaluate(state, r.k, r.p, &r.a);
+}
+
+void UnsteadyAirfoil::advance(UnsteadyState& state, const SectionInput& next, double dt) const {
+  (void)advance_state(*impl_, state, next, dt);
 }
 
 }  // namespace cbm::aero

@@ -135,7 +135,9 @@ TEST(WakeFlight, HighAdvanceRatioInflowAgainstLinearModels) {
         mu, free ? "free " : "rigid", in.ct, f.l0, pp.l0, f.kx, kx_drees, pp.kx, f.ky, pp.ky, in.residuals.iterations,
         in.residuals.geometry);
     EXPECT_NEAR(in.ct / kCt, 1.0, kCtOfLoading);
-    if (free) EXPECT_TRUE(in.residuals.converged);
+    if (free) {
+      EXPECT_TRUE(in.residuals.converged);
+    }
     EXPECT_NEAR(f.l0 / pp.l0, 1.0, kMean);
     EXPECT_GT(f.kx, (1 - kBand) * kx_drees);
     EXPECT_LT(f.kx, (1 + kBand) * pp.kx);

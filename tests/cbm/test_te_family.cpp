@@ -228,13 +228,17 @@ static void run_family(bool web_laminates, bool strict, std::uint32_t seed) {
   const double bound[5] = {2e-3, 2e-3, 2e-2, 2e-3, 5e-3};
   for (int q = 0; q < 5; ++q) {
     std::printf("  largest difference to 1200 of %s: %.2e (bound %.0e)\n", names[q], worst[q], bound[q]);
-    if (strict) EXPECT_LE(worst[q], bound[q]) << names[q];
+    if (strict) {
+      EXPECT_LE(worst[q], bound[q]) << names[q];
+    }
   }
   std::printf(
       "  trailing-edge family%s: %d meshed at 300, 600 and 1200, %d rejected at all three, %d depend on the resolution, %.1f s\n",
       web_laminates ? " with web laminates" : "", meshed, rejected, mixed,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  if (strict) EXPECT_GE(meshed, 8);
+  if (strict) {
+    EXPECT_GE(meshed, 8);
+  }
 }
 
 // Every case, with and without sandwich web laminates, meshes or gives the one-line error naming

@@ -24,9 +24,8 @@ aero::SectionInput blend(const aero::SectionInput& a, const aero::SectionInput& 
 aero::UnsteadyCoefficients advance(const aero::UnsteadyAirfoil& a, aero::UnsteadyState& st, const aero::SectionInput& next,
                                    double dt, int n) {
   const aero::SectionInput from = st.input;
-  aero::UnsteadyCoefficients c;
-  for (int k = 1; k <= n; ++k) c = a.step(st, k == n ? next : blend(from, next, static_cast<double>(k) / n), dt / n);
-  return c;
+  for (int k = 1; k < n; ++k) a.advance(st, blend(from, next, static_cast<double>(k) / n), dt / n);
+  return a.step(st, next, dt / n);
 }
 
 double difference(const aero::UnsteadyCoefficients& a, const aero::UnsteadyCoefficients& b) {

@@ -12,6 +12,7 @@
 //   UnsteadyAirfoil(model, airfoils, r, constants, chord, speed_of_sound)
 //     .initial(input) -> UnsteadyState        the steady state at an input (the static table)
 //     .step(state, next, dt) -> coefficients  advance over dt [s], inputs linear in between; no allocation
+//     .advance(state, next, dt)               the same without the coefficients (sub-steps)
 //     .evaluate(state) -> coefficients
 //   periodic_response(airfoil, inputs over one period, period) -> coefficients over the period
 //   DynamicStallTable (constants by Mach), naca0012_dynamic_stall(), dynamic_stall_for(), validate(),
@@ -177,6 +178,8 @@ class UnsteadyAirfoil {
   /// Advances `state` by dt [s] > 0 to the input `next`, the input varying linearly in between, and
   /// returns the coefficients there. Non-finite input or dt <= 0: NumericalError.
   UnsteadyCoefficients step(UnsteadyState& state, const SectionInput& next, double dt) const;
+  /// step() without the coefficients at the end (the same state): for sub-steps nobody reads.
+  void advance(UnsteadyState& state, const SectionInput& next, double dt) const;
   /// The coefficients of a state.
   UnsteadyCoefficients evaluate(const UnsteadyState& state) const;
 
