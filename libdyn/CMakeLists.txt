@@ -2,6 +2,7 @@
 # and libaero's models; Spectra private here. Knows beam properties, not files of blades.
 add_library(cbm_dyn
   src/blade_model.cpp
+  src/rotor_model.cpp
   src/beam_mesh.cpp
   src/beam_system.cpp
   src/eigen_solver.cpp

@@ -66,6 +66,7 @@ json flight_units() {
             {"hub_loads", "Fx, Fy, Fz: N; Mx, My, Mz: N m (harmonic coefficients)"},
             {"hub_loads_rotating", "Fx, Fy, Fz: N; Mx, My, Mz: N m (harmonic coefficients)"},
             {"vibratory", "- (N/rev amplitude over steady thrust T or torque Q)"},
+            {"tracking", "m (mean tip flap of each blade, then their mean; split: max - min)"},
             {"airloads.r", "r/R"},
             {"m2cn", "- (Mach^2 times the section coefficient)"},
             {"m2cm", "- (Mach^2 cm, quarter chord, nose up)"},

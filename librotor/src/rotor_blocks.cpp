@@ -79,11 +79,42 @@ void read_nonstructural(const YAML::Node& doc, const StrictYaml& y, RotorFile& f
   }
 }
 
+void declare_differences(KeySchema& s) { s.add_block("", "blade_differences"); }
+
+/// blade_differences: a list of {blade, mass_scale, stiffness_scale, pitch_offset_deg} (FORMATS.md
+/// section 7), each blade 1..N once; the others are nominal.
+void read_differences(const YAML::Node& doc, const StrictYaml& y, RotorFile& f) {
+  const YAML::Node list = doc["blade_differences"];
+  if (!list) return;
+  if (!list.IsSequence())
+    y.fail("blade_differences", "expected a list of {blade, mass_scale, stiffness_scale, pitch_offset_deg}");
+  RotorModel& r = f.rotor;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string p = fmt::format("blade_differences[{}]", i);
+    const YAML::Node e = list[i];
+    if (!e.IsMap()) y.fail(p, "expected {blade: k, mass_scale, stiffness_scale, pitch_offset_deg}");
+    for (const auto& kv : e) {
+      const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "";
+      if (k != "blade" && k != "mass_scale" && k != "stiffness_scale" && k != "pitch_offset_deg")
+        y.warn(fmt::format("unknown key '{}.{}' (ignored)", p, k));
+    }
+    if (!e["blade"]) y.fail(p + ".blade", "missing (the blade's number, 1 to blades)");
+    BladeDifference d;
+    d.blade = y.integer(e["blade"], p + ".blade", 1, r.blades);
+    d.mass_scale = y.number_or(e, "mass_scale", p, 1.0);
+    d.stiffness_scale = y.number_or(e, "stiffness_scale", p, 1.0);
+    d.pitch_offset_deg = y.number_or(e, "pitch_offset_deg", p, 0.0);
+    r.differences.push_back(d);
+  }
+  validate_differences(r, y.file());  // InputError naming the file and the entry
+}
+
 }  // namespace
 
 const std::vector<RotorBlockReader>& rotor_block_readers() {
   static const std::vector<RotorBlockReader> readers{{"aeroelastic blocks", declare_aeroelastic_blocks, read_aeroelastic_blocks},
-                                                     {"non-structural mass", declare_nonstructural, read_nonstructural}};
+                                                     {"non-structural mass", declare_nonstructural, read_nonstructural},
+                                                     {"blade differences", declare_differences, read_differences}};
   return readers;
 }
 

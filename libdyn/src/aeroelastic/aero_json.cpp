@@ -1,5 +1,6 @@
 // hover.json and flight.json (FORMATS.md section 7). Keys of FORMATS.md as they are; a few more keys
 // (rotor, rpm, method, modes, ...) say how the numbers were obtained.
+#include <algorithm>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -138,6 +139,15 @@ std::string flight_json(const FlightResult& f, int indent) {
   static const char* names[6] = {"Fx/T", "Fy/T", "Fz/T", "Mx/Q", "My/Q", "Mz/Q"};
   for (int c = 0; c < 6; ++c) vib[names[c]] = f.vibratory[static_cast<std::size_t>(c)];
   j["vibratory"] = {{std::to_string(f.blades) + "P", vib}};
+  if (!f.tracking_tip_flap_m.empty()) {
+    // Dissimilar blades: each blade's mean tip flap, then their mean, and the split (max - min).
+    json t = f.tracking_tip_flap_m;
+    double mean = 0.0;
+    for (const double v : f.tracking_tip_flap_m) mean += v / static_cast<double>(f.tracking_tip_flap_m.size());
+    t.push_back(mean);
+    const auto [lo, hi] = std::minmax_element(f.tracking_tip_flap_m.begin(), f.tracking_tip_flap_m.end());
+    j["tracking"] = {{"tip_flap_m", t}, {"split_m", *hi - *lo}};
+  }
   j["modes"] = json::array();
   for (const ModeSummary& m : f.modes)
     j["modes"].push_back({{"kind", to_string(m.kind)}, {"order", m.order}, {"per_rev", m.per_rev}});

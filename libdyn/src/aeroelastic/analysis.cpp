@@ -45,8 +45,8 @@ HarmonicSet harmonics_of(const std::vector<double>& v, int nmax) {
   return {std::move(h.cos), std::move(h.sin)};
 }
 
-/// d^2 eta / dpsi^2 of a solution at psi.
-Eigen::VectorXd second_derivative(const PeriodicProblem& pb, const PeriodicSolution& s, double psi) {
+/// d^2 eta / dpsi^2 of blade b of a solution at psi (blade 0's azimuth).
+Eigen::VectorXd second_derivative(const PeriodicProblem& pb, const PeriodicSolution& s, double psi, int blade = 0) {
   const FourierBasis& b = pb.basis();
   Eigen::VectorXd c(b.size());
   c(0) = 0.0;
@@ -55,17 +55,17 @@ Eigen::VectorXd second_derivative(const PeriodicProblem& pb, const PeriodicSolut
     c(i) = -k * k * std::cos(k * psi);
     c(i + 1) = -k * k * std::sin(k * psi);
   }
-  return s.E * c;
+  return pb.modal(s, blade) * c;
 }
 
-/// Mean nodal aerodynamic loads of a solution over the revolution (free DOFs) [N, N m].
-Eigen::VectorXd mean_aero_loads(const PeriodicProblem& pb, const PeriodicSolution& s) {
-  const BladeAero& b = pb.blade();
+/// Mean nodal aerodynamic loads of blade k of a solution over the revolution (free DOFs) [N, N m].
+Eigen::VectorXd mean_aero_loads(const PeriodicProblem& pb, const PeriodicSolution& s, int k) {
+  const BladeAero& b = pb.blade(k);
   const BeamSystem& sys = *b.sys;
   Eigen::VectorXd F = Eigen::VectorXd::Zero(sys.dofs);
   const int nt = pb.basis().samples();
   for (int j = 0; j < nt; ++j) {
-    const InstantState st = pb.instant(s, j);
+    const InstantState st = pb.instant(s, j, k);
     const std::vector<StationLoads> l = station_results(b, st);
     for (std::size_t i = 0; i < l.size(); ++i) {
       const AeroStation& a = (*b.stations)[i];
@@ -81,22 +81,21 @@ Eigen::VectorXd mean_aero_loads(const PeriodicProblem& pb, const PeriodicSolutio
   return F;
 }
 
-/// The solution of `pb_old` expressed in the basis of `m_new` (same harmonics).
-PeriodicSolution reproject(const ModalModel& m_old, const ModalModel& m_new, const PeriodicSolution& s) {
-  PeriodicSolution out = s;
+/// Modal harmonics E of one blade on `m_old` expressed in the basis of `m_new` (same harmonics); c
+/// the blade's controls (its pitch offset included).
+Eigen::MatrixXd reproject(const ModalModel& m_old, const ModalModel& m_new, const Eigen::MatrixXd& E, const Controls& c) {
   const Eigen::MatrixXd P = m_new.Phi.transpose() * m_new.M;  // M-orthogonal projection
   // Total state harmonics: q_s (mean) + Psi dtheta + Phi E, with dtheta = controls - collective of the point.
-  Eigen::MatrixXd Q = m_old.Phi * s.E;
+  Eigen::MatrixXd Q = m_old.Phi * E;
   Q.col(0) += m_old.steady.q - m_new.steady.q;
-  const double d0_old = s.c.theta0 - m_old.collective;
-  const double d0_new = s.c.theta0 - m_new.collective;
+  const double d0_old = c.theta0 - m_old.collective;
+  const double d0_new = c.theta0 - m_new.collective;
   Q.col(0) += m_old.Psi * d0_old - m_new.Psi * d0_new;
   if (Q.cols() >= 3) {
-    Q.col(1) += (m_old.Psi - m_new.Psi) * s.c.theta1c;
-    Q.col(2) += (m_old.Psi - m_new.Psi) * s.c.theta1s;
+    Q.col(1) += (m_old.Psi - m_new.Psi) * c.theta1c;
+    Q.col(2) += (m_old.Psi - m_new.Psi) * c.theta1s;
   }
-  out.E = P * Q;
-  return out;
+  return P * Q;
 }
 
 }  // namespace
@@ -111,6 +110,18 @@ namespace detail {
 AeroSetup::AeroSetup(const RotorModel& rotor, const AeroelasticInputs& in, const AeroelasticOptions& opt)
     : blade(aero_blade(rotor.blade)), inflow(in.aero.inflow, rotor.blades) {
   aero = &in.aero;
+  validate_differences(rotor, rotor.name);
+  if (!rotor.differences.empty()) {
+    if (in.aero.lifting_line.unsteady != aero::UnsteadyModel::QuasiSteady)
+      throw InputError(rotor.name, "blade_differences",
+                       "dissimilar blades are solved with quasi-steady airloads only (aero.unsteady: quasi_steady)");
+    if (in.aero.inflow.kind == InflowKind::VortexWake)
+      throw InputError(rotor.name, "blade_differences", "dissimilar blades are not coupled to the vortex_wake inflow");
+    for (int k = 0; k < rotor.blades; ++k) {
+      dissimilar.push_back(aero_blade(blade_of(rotor, k)));
+      pitch_offsets.push_back(difference_of(rotor, k).pitch_offset_deg * kDeg);
+    }
+  }
   if (!(std::isfinite(in.gravity) && in.gravity >= 0.0))
     throw InputError(rotor.name, "gravity", fmt::format("{} m/s^2: must be a finite value >= 0", in.gravity));
   gravity = in.gravity;
@@ -172,10 +183,10 @@ struct Linearised {
 /// dead loads: the mean aerodynamic loads of a previous solution (none if empty) and the mean weight at
 /// the shaft angle `shaft` [rad] (down the shaft, g cos alpha_s).
 std::unique_ptr<Linearised> linearise(const AeroSetup& su, const AeroelasticOptions& opt, double theta0,
-                                      const Eigen::VectorXd& dead, const SteadyState* start, double V, double shaft) {
+                                      const Eigen::VectorXd& dead, const SteadyState* start, double V, double shaft, int k = 0) {
   auto l = std::make_unique<Linearised>();
-  l->blade = su.blade;
-  l->blade.collective_deg = theta0 / kDeg;
+  l->blade = su.blade_model(k);
+  l->blade.collective_deg = (theta0 + su.pitch_offset(k)) / kDeg;  // the blade's own collective
   l->sys = build_beam_system(l->blade, {opt.elements});
   l->stations = make_stations(l->sys, l->blade, su.aero->lifting_line, opt.aero_points);
   SteadyLoads loads;
@@ -197,6 +208,7 @@ std::unique_ptr<Linearised> linearise(const AeroSetup& su, const AeroelasticOpti
   l->aero.env.V = V;
   l->aero.thrust_scale = su.thrust_scale;
   l->aero.gravity = su.gravity;
+  l->aero.pitch_offset = su.pitch_offset(k);
   return l;
 }
 
@@ -239,13 +251,53 @@ struct UnsteadyOutcome {
   bool settled = true;  // change within the tolerance (and every station's response periodic)
 };
 
+/// The blades of one condition linearised: one, or one per blade (dissimilar blades).
+using Linearisation = std::vector<std::unique_ptr<Linearised>>;
+
 struct Solved {
-  std::unique_ptr<Linearised> lin;
+  Linearisation lin;
   std::unique_ptr<PeriodicProblem> problem;
   PeriodicSolution sol;
-  Eigen::VectorXd mean_aero;  // mean aerodynamic nodal loads of the linearisation point (empty: none)
+  std::vector<Eigen::VectorXd> mean_aero;  // per blade: mean aerodynamic nodal loads of the linearisation point
   UnsteadyOutcome unsteady;
 };
+
+/// Every solved blade linearised at the collective theta0 [rad] (each with its pitch offset), about
+/// the dead loads `dead` (per blade; none if empty) from the steady states of `start` (may be null).
+Linearisation linearise_all(const AeroSetup& su, const AeroelasticOptions& opt, double theta0,
+                            const std::vector<Eigen::VectorXd>& dead, const Linearisation* start, double V, double shaft) {
+  Linearisation out;
+  const Eigen::VectorXd none;
+  for (int k = 0; k < su.solved_blades(); ++k) {
+    const auto kk = static_cast<std::size_t>(k);
+    const SteadyState* st = start && kk < start->size() ? &(*start)[kk]->modal.steady : nullptr;
+    out.push_back(linearise(su, opt, theta0, kk < dead.size() ? dead[kk] : none, st, V, shaft, k));
+  }
+  return out;
+}
+
+std::unique_ptr<PeriodicProblem> make_problem(const Linearisation& lin, int blades, const TrimProblem& trim,
+                                              const PeriodicOptions& po) {
+  std::vector<BladeAero> aero;
+  for (const auto& l : lin) aero.push_back(l->aero);
+  return std::make_unique<PeriodicProblem>(std::move(aero), blades, trim, po);
+}
+
+/// A solution of the blades linearised as `from` expressed on the linearisation `to`.
+PeriodicSolution reproject(const Linearisation& from, const Linearisation& to, const PeriodicProblem& pb_to, PeriodicSolution s) {
+  for (std::size_t k = 0; k < to.size(); ++k) {
+    Eigen::MatrixXd& E = k == 0 ? s.E : s.E_rest[k - 1];
+    E = reproject(from[k]->modal, to[k]->modal, E, blade_controls(s.c, pb_to.blade(static_cast<int>(k))));
+  }
+  return s;
+}
+
+/// The mean aerodynamic loads of every solved blade.
+std::vector<Eigen::VectorXd> mean_aero_loads(const PeriodicProblem& pb, const PeriodicSolution& s) {
+  std::vector<Eigen::VectorXd> out;
+  for (int k = 0; k < (pb.dissimilar() ? pb.blades() : 1); ++k) out.push_back(mean_aero_loads(pb, s, k));
+  return out;
+}
 
 /// Azimuths of the sections' periodic response: a multiple of the harmonic balance's grid (nt) and
 /// of K (the output azimuths, or 1), at least opt.unsteady_points.
@@ -332,9 +384,9 @@ Solved solve_condition(const AeroSetup& su, const AeroelasticOptions& opt, const
                        Controls c0, double V, double ct_guess, const Solved* warm, UnsteadySections* us = nullptr, int points = 0,
                        const FlightStart* start = nullptr) {
   Solved out;
-  const Eigen::VectorXd none;
-  out.lin = linearise(su, opt, c0.theta0, warm ? warm->mean_aero : none, warm ? &warm->lin->modal.steady : nullptr, V, c0.shaft);
-  out.problem = std::make_unique<PeriodicProblem>(out.lin->aero, su.blades, trim, po);
+  out.lin = linearise_all(su, opt, c0.theta0, warm ? warm->mean_aero : std::vector<Eigen::VectorXd>{},
+                          warm ? &warm->lin : nullptr, V, c0.shaft);
+  out.problem = make_problem(out.lin, su.blades, trim, po);
   // A neighbour's increments (FlightStart) from the first solution on: its mean loads then give the
   // linearisation points at once, where the quasi-steady ones would be corrected only at the end.
   if (us && us->active() && start && fits(start->increments, out.problem->basis().samples(), us->size()))
@@ -347,18 +399,18 @@ Solved solve_condition(const AeroSetup& su, const AeroelasticOptions& opt, const
     const Eigen::MatrixXd X = s.X;
     PeriodicSolution w = warm->sol;
     w.c = c0;
-    s = reproject(warm->lin->modal, out.lin->modal, w);
+    s = reproject(warm->lin, out.lin, *out.problem, w);
     s.c = c0;
     s.X = X;
   }
   s = out.problem->solve(s);
   auto relinearise = [&](PeriodicSolution from) {
     out.mean_aero = mean_aero_loads(*out.problem, from);  // with the unsteady increments when there are any
-    auto lin = linearise(su, opt, from.c.theta0, out.mean_aero, &out.lin->modal.steady, V, from.c.shaft);
-    auto pb = std::make_unique<PeriodicProblem>(lin->aero, su.blades, trim, po);
+    Linearisation lin = linearise_all(su, opt, from.c.theta0, out.mean_aero, &out.lin, V, from.c.shaft);
+    auto pb = make_problem(lin, su.blades, trim, po);
     // The increments belong to azimuths and stations, not to the linearisation: they carry over.
     pb->set_coefficient_increments(out.problem->coefficient_increments());
-    PeriodicSolution s1 = reproject(out.lin->modal, lin->modal, from);
+    PeriodicSolution s1 = reproject(out.lin, lin, *pb, from);
     s1 = pb->solve(s1);
     out.lin = std::move(lin);
     out.problem = std::move(pb);
@@ -491,19 +543,19 @@ HoverResult analyse_hover(const RotorModel& rotor, const AeroelasticInputs& in, 
     p.perf = performance(su, *sv->problem, sv->sol);
     p.figure_of_merit = p.perf.CT > 0 && p.perf.CP > 0 ? std::pow(p.perf.CT, 1.5) / std::sqrt(2.0) / p.perf.CP : 0.0;
     const InstantState st = sv->problem->instant(sv->sol, 0);
-    const auto tip = tip_motion(sv->lin->aero, st);
+    const auto tip = tip_motion(sv->lin[0]->aero, st);
     p.tip_flap_m = tip[0];
     p.tip_lag_m = tip[1];
     p.tip_torsion_deg = tip[2] / kDeg;
-    const auto el = tip_elastic(*sv->lin, st);
+    const auto el = tip_elastic(*sv->lin[0], st);
     p.tip_elastic_flap_m = el[0];
     p.tip_elastic_lag_m = el[1];
     p.tip_elastic_torsion_deg = el[2] / kDeg;
     p.coning_deg = std::atan2(tip[0], su.flap_span) / kDeg;
-    const std::vector<StationLoads> sl = station_results(sv->lin->aero, st);
+    const std::vector<StationLoads> sl = station_results(sv->lin[0]->aero, st);
     const RotorFlow flow{0.0, 0.0};
     for (std::size_t k = 0; k < sl.size(); ++k) {
-      const AeroStation& a = sv->lin->stations[k];
+      const AeroStation& a = sv->lin[0]->stations[k];
       p.r.push_back(a.r);
       p.dct_dr.push_back(rotor.blades * sl[k].force.z() * su.blade.radius / su.thrust_scale);
       p.alpha_deg.push_back(sl[k].alpha / kDeg);
@@ -583,7 +635,7 @@ FlightResult detail::analyse_flight_then(const RotorModel& rotor, const Aeroelas
 
   Solved sv;
   if (opt.method == PeriodicMethod::HarmonicBalance) {
-    points = response_points(opt, PeriodicProblem::grid_points(po, N, su.inflow), 1);
+    points = response_points(opt, PeriodicProblem::grid_points(po, N, su.inflow, !su.dissimilar.empty()), 1);
     if (start) us.set_warm_states(start->sections);
     sv = solve_condition(su, opt, trim, po, c, V, ct_guess, nullptr, &us, points, start);
   } else {
@@ -595,8 +647,8 @@ FlightResult detail::analyse_flight_then(const RotorModel& rotor, const Aeroelas
     to.steps_per_rev = opt.steps_per_rev;
     to.max_revolutions = opt.max_revolutions;
     to.tolerance = opt.march_tolerance;
-    sv.lin = linearise(su, opt, c.theta0, Eigen::VectorXd(), nullptr, V, c.shaft);
-    sv.problem = std::make_unique<PeriodicProblem>(sv.lin->aero, su.blades, trim, po);
+    sv.lin = linearise_all(su, opt, c.theta0, {}, nullptr, V, c.shaft);
+    sv.problem = make_problem(sv.lin, su.blades, trim, po);
     const MarchResult mr = march_to_periodic(*sv.problem, c, ct_guess, to, us.active() ? &us : nullptr);
     sv.sol = mr.solution;
     if (us.active()) {
@@ -614,7 +666,7 @@ FlightResult detail::analyse_flight_then(const RotorModel& rotor, const Aeroelas
   out.residual = s.residual;
   out.iterations = s.iterations;
   out.shaft_deg = s.c.shaft / kDeg;
-  out.speed_mps = flight_speed(sv.lin->aero.env, s.c.shaft);
+  out.speed_mps = flight_speed(sv.lin[0]->aero.env, s.c.shaft);
   out.mu = out.speed_mps * std::cos(s.c.shaft) / OR;
   out.theta0_deg = s.c.theta0 / kDeg;
   out.theta1c_deg = s.c.theta1c / kDeg;
@@ -629,7 +681,7 @@ FlightResult detail::analyse_flight_then(const RotorModel& rotor, const Aeroelas
   out.harmonics = pb.basis().harmonics().back();
   out.time_points = pb.basis().samples();
   out.inflow_states = su.inflow.size();
-  for (const Mode& m : sv.lin->modal.modes) out.modes.push_back({m.kind, m.order, m.per_rev});
+  for (const Mode& m : sv.lin[0]->modal.modes) out.modes.push_back({m.kind, m.order, m.per_rev});
   out.unsteady = us.model();
   out.unsteady_iterations = sv.unsteady.iterations;
   out.unsteady_change = sv.unsteady.change;
@@ -644,7 +696,7 @@ FlightResult detail::analyse_flight_then(const RotorModel& rotor, const Aeroelas
     for (int k = 0; k < K; ++k) output_sources.emplace_back(&response.delta[static_cast<std::size_t>(k * (points / K))]);
   }
   // Section loads at r/R 0.1..0.9 on the blade (arc length r R - hub radius), then at the stations asked for.
-  const double L = sv.lin->sys.length;
+  const double L = sv.lin[0]->sys.length;
   std::vector<double> s_out;
   for (int k = 1; k <= 9; ++k) {
     const double sk = k / 10.0 * su.blade.radius - su.blade.hub_radius;
@@ -657,18 +709,18 @@ FlightResult detail::analyse_flight_then(const RotorModel& rotor, const Aeroelas
     s_out.push_back(st * L);
     out.station_loads.push_back({(su.blade.hub_radius + st * L) / su.blade.radius, {}});
   }
-  for (const AeroStation& a : sv.lin->stations) out.disk.r.push_back(a.r);
+  for (const AeroStation& a : sv.lin[0]->stations) out.disk.r.push_back(a.r);
   std::array<std::vector<double>, 6> rot;
   for (int k = 0; k < K; ++k) {
     const double psi = 2.0 * std::numbers::pi * k / K;
     out.psi_deg.push_back(psi / kDeg);
     InstantState st = pb.instant_at(s, psi);
     if (!output_sources.empty()) st.coefficients = &output_sources[static_cast<std::size_t>(k)];
-    const auto tip = tip_motion(sv.lin->aero, st);
+    const auto tip = tip_motion(sv.lin[0]->aero, st);
     out.tip_flap_m.push_back(tip[0]);
     out.tip_lag_m.push_back(tip[1]);
     out.tip_torsion_deg.push_back(tip[2] / kDeg);
-    const std::vector<StationLoads> sl = station_results(sv.lin->aero, st);
+    const std::vector<StationLoads> sl = station_results(sv.lin[0]->aero, st);
     std::vector<double> al, ma, cn, cm, cc, sep;
     for (std::size_t i = 0; i < sl.size(); ++i) {
       const StationLoads& l = sl[i];
@@ -687,15 +739,34 @@ FlightResult detail::analyse_flight_then(const RotorModel& rotor, const Aeroelas
     out.disk.m2cm.push_back(cm);
     out.disk.m2cc.push_back(cc);
     if (us.active()) out.disk.separation.push_back(sep);
-    const BladeLoads bl = blade_loads(sv.lin->aero, st, second_derivative(pb, s, psi), sl, s_out);
+    const BladeLoads bl = blade_loads(sv.lin[0]->aero, st, second_derivative(pb, s, psi), sl, s_out);
     out.root_loads.push_back(bl.root);
     for (int c6 = 0; c6 < 6; ++c6) rot[static_cast<std::size_t>(c6)].push_back(bl.root(c6));
     for (std::size_t i = 0; i < out.section_loads.size(); ++i) out.section_loads[i].loads.push_back(bl.at[i]);
     for (std::size_t i = 0; i < out.station_loads.size(); ++i)
       out.station_loads[i].loads.push_back(bl.at[out.section_loads.size() + i]);
   }
-  // Hub loads: blade b at psi + 2 pi b / N is blade 0 at grid point k + b K / N.
-  const std::vector<Vector6d> hub = hub_loads_fixed(out.root_loads, N);
+  // Hub loads: blade b at psi + 2 pi b / N is blade 0 at grid point k + b K / N; dissimilar blades
+  // are each summed where they are.
+  std::vector<Vector6d> hub =
+      pb.dissimilar() ? std::vector<Vector6d>(static_cast<std::size_t>(K), Vector6d::Zero()) : hub_loads_fixed(out.root_loads, N);
+  if (pb.dissimilar()) {
+    for (int b = 0; b < N; ++b) {
+      double mean_flap = 0.0;
+      for (int k = 0; k < K; ++k) {
+        const double psi = 2.0 * std::numbers::pi * k / K;
+        const InstantState st = pb.instant_at(s, psi, b);
+        const BladeAero& ba = pb.blade(b);
+        const Vector6d root =
+            b == 0
+                ? out.root_loads[static_cast<std::size_t>(k)]
+                : blade_loads(ba, st, second_derivative(pb, s, psi, b), station_results(ba, st), std::span<const double>{}).root;
+        hub[static_cast<std::size_t>(k)] += aero::to_hub_frame(root, st.psi);
+        mean_flap += tip_motion(ba, st)[0] / K;
+      }
+      out.tracking_tip_flap_m.push_back(mean_flap);
+    }
+  }
   std::array<std::vector<double>, 6> fixed;
   for (const Vector6d& h : hub)
     for (std::size_t c6 = 0; c6 < 6; ++c6) fixed[c6].push_back(h(static_cast<Eigen::Index>(c6)));

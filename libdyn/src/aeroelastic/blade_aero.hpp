@@ -56,7 +56,15 @@ struct BladeAero {
   AeroEnvironment env;        // V and shaft set per evaluation from Controls::shaft
   double thrust_scale = 1.0;  // rho pi R^2 (Omega R)^2 [N]
   double gravity = 0.0;       // [m/s^2]; 0: no weight
+  double pitch_offset = 0.0;  // this blade's pitch offset at the bearing, added to the controls [rad]
 };
+
+/// The controls as blade b sees them: its pitch offset added to the collective.
+inline Controls blade_controls(const Controls& c, const BladeAero& b) {
+  Controls out = c;
+  out.theta0 += b.pitch_offset;
+  return out;
+}
 
 /// Gravity in the rotating frame of a blade at azimuth psi [rad]: vertical in the flight frame, so
 /// g (sin a cos psi, -sin a sin psi, -cos a) with a the shaft angle (positive nose up) [m/s^2].

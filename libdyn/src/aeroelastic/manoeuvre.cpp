@@ -151,9 +151,10 @@ ManoeuvreResult analyse_manoeuvre(const RotorModel& rotor, const AeroelasticInpu
       Vector6d hubl = Vector6d::Zero();
       for (int k = 0; k < N; ++k) {
         const InstantState st = rm.state(k);
-        const std::vector<StationLoads> sl = station_results(b, st);
+        const BladeAero& bk = pb.blade(k);  // blade 0 stands for all unless they are dissimilar
+        const std::vector<StationLoads> sl = station_results(bk, st);
         const BladeLoads bl =
-            blade_loads(b, st, rm.accel(k), sl, k == 0 ? std::span<const double>(s_out) : std::span<const double>());
+            blade_loads(bk, st, rm.accel(k), sl, k == 0 ? std::span<const double>(s_out) : std::span<const double>());
         const double c = std::cos(st.psi), s = std::sin(st.psi);
         // Rotating -> hub frame: R(psi) v.
         hubl(0) += c * bl.root(0) - s * bl.root(1), hubl(1) += s * bl.root(0) + c * bl.root(1), hubl(2) += bl.root(2);

@@ -26,22 +26,24 @@ int inflow_order(const InflowModel& m) {
   }
 }
 
-/// Time harmonics of the inflow states: 0, N, 2N, ... (identical blades). Forward flight: up to the
-/// blade harmonics H. Hover: the blades see a steady inflow, but a pattern of azimuthal order pN turns
-/// with them, so the fixed-frame states of order pN carry time harmonic pN.
-std::vector<int> inflow_harmonics(const PeriodicOptions& o, int blades, const InflowModel& m) {
+/// Time harmonics of the inflow states: 0, N, 2N, ... (identical blades; every harmonic with
+/// dissimilar ones). Forward flight: up to the blade harmonics H. Hover: the blades see a steady
+/// inflow, but a pattern of azimuthal order pN turns with them, so the fixed-frame states of order pN
+/// carry time harmonic pN.
+std::vector<int> inflow_harmonics(const PeriodicOptions& o, int blades, const InflowModel& m, bool dissimilar) {
   std::vector<int> h{0};
   if (!m.dynamic()) return h;
   const int top = o.axisymmetric ? inflow_order(m) : o.harmonics;
-  for (int k = blades; k <= top; k += blades) h.push_back(k);
+  const int step = dissimilar ? 1 : blades;
+  for (int k = step; k <= top; k += step) h.push_back(k);
   return h;
 }
 
-int samples_of(const PeriodicOptions& o, int blades, const InflowModel& m) {
+int samples_of(const PeriodicOptions& o, int blades, const InflowModel& m, bool dissimilar) {
   if (o.axisymmetric) {
     // Enough azimuths for the turning inflow patterns, a multiple of N so that every blade's share
     // of the forcing is summed where the blade is (harmonics of order < N cancel between blades).
-    const std::vector<int> h = inflow_harmonics(o, blades, m);
+    const std::vector<int> h = inflow_harmonics(o, blades, m, dissimilar);
     const int need = 2 * h.back() + 1;
     return std::max(blades, (need + blades - 1) / blades * blades);
   }
@@ -59,36 +61,82 @@ constexpr double kResidualTolerance = 1e-9;
 
 }  // namespace
 
+void JacobianLU::compute(const Eigen::MatrixXd& J, const std::vector<int>& starts, int border) {
+  n_ = J.rows();
+  starts_ = starts;
+  border_ = border;
+  blk_.clear();
+  if (starts.size() <= 1) {
+    full_.compute(J);
+    return;
+  }
+  const Eigen::Index m = n_ - border;
+  Y_.resize(border, m);
+  for (std::size_t b = 0; b < starts.size(); ++b) {
+    const int a = starts[b], e = b + 1 < starts.size() ? starts[b + 1] : border;
+    blk_.emplace_back(J.block(a, a, e - a, e - a));
+    Y_.middleRows(a, e - a) = blk_.back().solve(J.block(a, border, e - a, m));
+  }
+  R_ = J.bottomLeftCorner(m, border);
+  schur_.compute(J.bottomRightCorner(m, m) - R_ * Y_);
+}
+
+Eigen::VectorXd JacobianLU::solve(const Eigen::VectorXd& r) const {
+  if (blk_.empty()) return full_.solve(r);
+  Eigen::VectorXd y(border_);
+  for (std::size_t b = 0; b < starts_.size(); ++b) {
+    const int a = starts_[b], e = b + 1 < starts_.size() ? starts_[b + 1] : border_;
+    y.segment(a, e - a) = blk_[b].solve(r.segment(a, e - a));
+  }
+  const Eigen::VectorXd xm = schur_.solve(r.tail(n_ - border_) - R_ * y);
+  Eigen::VectorXd x(n_);
+  x.head(border_) = y - Y_ * xm;
+  x.tail(n_ - border_) = xm;
+  return x;
+}
+
 struct PeriodicProblem::Evaluation {
-  std::vector<InstantResult> at;     // per azimuth point
-  std::vector<Eigen::VectorXd> tau;  // inflow forcing of all blades at each point
+  std::vector<std::vector<InstantResult>> at;  // per solved blade and time point
+  std::vector<Eigen::VectorXd> tau;            // inflow forcing of all blades at each point
   Eigen::Matrix<double, kMeans, 1> means = Eigen::Matrix<double, kMeans, 1>::Zero();
 };
 
 PeriodicProblem::PeriodicProblem(const BladeAero& blade, int blades, const TrimProblem& trim, const PeriodicOptions& o)
-    : blade_(blade),
-      blades_(blades),
+    : PeriodicProblem(std::vector<BladeAero>{blade}, blades, trim, o) {}
+
+PeriodicProblem::PeriodicProblem(std::vector<BladeAero> blades, int N, const TrimProblem& trim, const PeriodicOptions& o)
+    : blade_(std::move(blades)),
+      blades_(N),
       trim_(trim),
       opt_(o),
-      basis_(structure_harmonics(o), samples_of(o, blades, *blade.inflow)),
-      xbasis_(inflow_harmonics(o, blades, *blade.inflow), samples_of(o, blades, *blade.inflow)) {
-  if (blades < 1) throw InputError("", "blades", "need at least one blade");
+      basis_(structure_harmonics(o), samples_of(o, N, *blade_.front().inflow, blade_.size() > 1)),
+      xbasis_(inflow_harmonics(o, N, *blade_.front().inflow, blade_.size() > 1),
+              samples_of(o, N, *blade_.front().inflow, blade_.size() > 1)) {
+  if (N < 1) throw InputError("", "blades", "need at least one blade");
+  if (blade_.size() != 1 && static_cast<int>(blade_.size()) != N)
+    throw InputError("", "blades", fmt::format("{} blade models for {} blades (one, or one each)", blade_.size(), N));
   if (!o.axisymmetric && o.harmonics < 1) throw InputError("", "harmonics", "need at least one harmonic in forward flight");
-  n_ = blade.modal->size();
-  nx_ = blade.inflow->size();
-  // Scaled size of each mode: the largest nodal translation over R or rotation [rad] per unit coordinate.
-  mode_scale_ = Eigen::VectorXd::Zero(n_);
-  const BeamSystem& sys = *blade.sys;
-  for (const BeamNode& nd : sys.nodes)
-    for (int c = 0; c < 6; ++c) {
-      if (nd.dof[c] < 0) continue;
-      const double w = c < 3 ? 1.0 / blade.env.radius : 1.0;
-      for (int m = 0; m < n_; ++m) mode_scale_(m) = std::max(mode_scale_(m), w * std::abs(blade.modal->Phi(nd.dof[c], m)));
-    }
+  nx_ = blade_.front().inflow->size();
+  const int NH = basis_.size();
+  for (const BladeAero& b : blade_) {
+    const int n = b.modal->size();
+    offset_.push_back(ns_);
+    n_.push_back(n);
+    ns_ += n * NH;
+    // Scaled size of each mode: the largest nodal translation over R or rotation [rad] per unit coordinate.
+    Eigen::VectorXd scale = Eigen::VectorXd::Zero(n);
+    for (const BeamNode& nd : b.sys->nodes)
+      for (int c = 0; c < 6; ++c) {
+        if (nd.dof[c] < 0) continue;
+        const double w = c < 3 ? 1.0 / b.env.radius : 1.0;
+        for (int m = 0; m < n; ++m) scale(m) = std::max(scale(m), w * std::abs(b.modal->Phi(nd.dof[c], m)));
+      }
+    mode_scale_.push_back(scale);
+  }
 }
 
-int PeriodicProblem::grid_points(const PeriodicOptions& o, int blades, const InflowModel& inflow) {
-  return samples_of(o, blades, inflow);
+int PeriodicProblem::grid_points(const PeriodicOptions& o, int blades, const InflowModel& inflow, bool dissimilar) {
+  return samples_of(o, blades, inflow, dissimilar);
 }
 
 std::vector<int> PeriodicProblem::unknown_controls() const {
@@ -104,25 +152,29 @@ std::vector<int> PeriodicProblem::unknown_controls() const {
 
 PeriodicSolution PeriodicProblem::initial(const Controls& c, double ct_guess) const {
   PeriodicSolution s;
-  s.E = Eigen::MatrixXd::Zero(n_, basis_.size());
+  s.E = Eigen::MatrixXd::Zero(n_[0], basis_.size());
+  for (int b = 1; b < solved(); ++b) s.E_rest.push_back(Eigen::MatrixXd::Zero(n_[static_cast<std::size_t>(b)], basis_.size()));
   s.X = Eigen::MatrixXd::Zero(nx_, xbasis_.size());
   s.c = c;
-  if (nx_ > 0) s.X.col(0) = blade_.inflow->initial_state(ct_guess, rotor_flow(blade_.env, c.shaft));
+  if (nx_ > 0) s.X.col(0) = blade_.front().inflow->initial_state(ct_guess, rotor_flow(blade_.front().env, c.shaft));
   return s;
 }
 
-InstantState PeriodicProblem::instant(const PeriodicSolution& s, int j) const {
+InstantState PeriodicProblem::instant(const PeriodicSolution& s, int j, int b) const {
   InstantState st;
-  st.psi = basis_.psi(j);
-  st.eta = s.E * basis_.S().row(j).transpose();
-  st.deta = s.E * basis_.S1().row(j).transpose();
+  st.psi = basis_.psi(j) + 2.0 * std::numbers::pi * b / blades_;
+  const Eigen::MatrixXd& E = modal(s, b);
+  st.eta = E * basis_.S().row(j).transpose();
+  st.deta = E * basis_.S1().row(j).transpose();
   st.x = s.X * xbasis_.S().row(j).transpose();
-  st.c = s.c;
-  if (!sources_.empty()) st.coefficients = &sources_[static_cast<std::size_t>(j)];
+  st.c = blade_controls(s.c, blade(b));
+  if (!sources_.empty() && b == 0) st.coefficients = &sources_[static_cast<std::size_t>(j)];
   return st;
 }
 
 void PeriodicProblem::set_coefficient_increments(std::vector<std::vector<AirfoilCoefficients>> deltas) {
+  if (!deltas.empty() && dissimilar())
+    throw InputError("", "unsteady increments", "dissimilar blades are solved with quasi-steady airloads only");
   if (!deltas.empty() && static_cast<int>(deltas.size()) != basis_.samples())
     throw InputError("", "unsteady increments", "one set per azimuth of the harmonic balance is needed");
   deltas_ = std::move(deltas);
@@ -130,47 +182,59 @@ void PeriodicProblem::set_coefficient_increments(std::vector<std::vector<Airfoil
   for (const auto& d : deltas_) sources_.emplace_back(&d);
 }
 
-InstantState PeriodicProblem::instant_at(const PeriodicSolution& s, double psi) const {
+InstantState PeriodicProblem::instant_at(const PeriodicSolution& s, double psi, int b) const {
   InstantState st;
-  st.psi = psi;
-  const Eigen::RowVectorXd b = basis_.basis_at(psi);
-  Eigen::RowVectorXd b1 = Eigen::RowVectorXd::Zero(b.size());
-  for (int i = 1; i < b.size(); i += 2) {
+  st.psi = psi + 2.0 * std::numbers::pi * b / blades_;
+  const Eigen::RowVectorXd B = basis_.basis_at(psi);
+  Eigen::RowVectorXd B1 = Eigen::RowVectorXd::Zero(B.size());
+  for (int i = 1; i < B.size(); i += 2) {
     const double k = basis_.harmonic_of(i);
-    b1(i) = -k * b(i + 1);  // (cos k psi)' = -k sin k psi
-    b1(i + 1) = k * b(i);   // (sin k psi)' = k cos k psi
+    B1(i) = -k * B(i + 1);  // (cos k psi)' = -k sin k psi
+    B1(i + 1) = k * B(i);   // (sin k psi)' = k cos k psi
   }
-  st.eta = s.E * b.transpose();
-  st.deta = s.E * b1.transpose();
+  const Eigen::MatrixXd& E = modal(s, b);
+  st.eta = E * B.transpose();
+  st.deta = E * B1.transpose();
   st.x = s.X * xbasis_.basis_at(psi).transpose();
-  st.c = s.c;
+  st.c = blade_controls(s.c, blade(b));
   return st;
 }
 
 PeriodicProblem::Evaluation PeriodicProblem::evaluate(const PeriodicSolution& s, bool jacobian) const {
   Evaluation ev;
-  const int nt = basis_.samples();
-  ev.at.resize(static_cast<std::size_t>(nt));
-  for (int j = 0; j < nt; ++j) ev.at[static_cast<std::size_t>(j)] = detail::evaluate(blade_, instant(s, j), jacobian);
-  // Forcing of all blades: blade k at psi_j + 2 pi k / N is blade 0 at grid point j + k nt / N.
+  const int nt = basis_.samples(), B = solved();
+  ev.at.assign(static_cast<std::size_t>(B), std::vector<InstantResult>(static_cast<std::size_t>(nt)));
+  for (int b = 0; b < B; ++b)
+    for (int j = 0; j < nt; ++j)
+      ev.at[static_cast<std::size_t>(b)][static_cast<std::size_t>(j)] = detail::evaluate(blade(b), instant(s, j, b), jacobian);
+  // Forcing of all blades at each time point. Identical blades: blade k at psi_j + 2 pi k / N is blade
+  // 0 at grid point j + k nt / N.
   ev.tau.assign(static_cast<std::size_t>(nt), Eigen::VectorXd::Zero(nx_));
   for (int j = 0; j < nt; ++j) {
-    for (int k = 0; k < blades_; ++k)
-      ev.tau[static_cast<std::size_t>(j)] += ev.at[static_cast<std::size_t>((j + k * nt / blades_) % nt)].F;
+    Eigen::VectorXd& t = ev.tau[static_cast<std::size_t>(j)];
+    if (dissimilar())
+      for (int b = 0; b < B; ++b) t += ev.at[static_cast<std::size_t>(b)][static_cast<std::size_t>(j)].F;
+    else
+      for (int k = 0; k < blades_; ++k) t += ev.at[0][static_cast<std::size_t>((j + k * nt / blades_) % nt)].F;
   }
   const double span = trim_.flap_span;
-  for (int j = 0; j < nt; ++j) {
-    const InstantResult& r = ev.at[static_cast<std::size_t>(j)];
-    const double c = std::cos(basis_.psi(j)), sn = std::sin(basis_.psi(j));
-    const double w = static_cast<double>(blades_) / nt;
-    ev.means(0) += w * (r.aero(0) * c - r.aero(1) * sn);
-    ev.means(1) += w * (r.aero(0) * sn + r.aero(1) * c);
-    ev.means(2) += w * r.aero(2);
-    ev.means(3) += w * (r.aero(3) * c - r.aero(4) * sn);
-    ev.means(4) += w * (r.aero(3) * sn + r.aero(4) * c);
-    ev.means(5) += w * r.aero(5);
-    for (int h = 0; h < std::min(3, basis_.size()); ++h) ev.means(6 + h) += basis_.P()(h, j) * r.tip_flap / span;
-  }
+  // Means: the blades summed at each time point (identical: blade 0 counted N times); the tip-path
+  // plane from each blade's flapping in its own azimuth, averaged over the blades.
+  const double w = dissimilar() ? 1.0 / nt : static_cast<double>(blades_) / nt;
+  for (int b = 0; b < B; ++b)
+    for (int j = 0; j < nt; ++j) {
+      const InstantResult& r = ev.at[static_cast<std::size_t>(b)][static_cast<std::size_t>(j)];
+      const double psi = basis_.psi(j) + 2.0 * std::numbers::pi * b / blades_;
+      const double c = std::cos(psi), sn = std::sin(psi);
+      ev.means(0) += w * (r.aero(0) * c - r.aero(1) * sn);
+      ev.means(1) += w * (r.aero(0) * sn + r.aero(1) * c);
+      ev.means(2) += w * r.aero(2);
+      ev.means(3) += w * (r.aero(3) * c - r.aero(4) * sn);
+      ev.means(4) += w * (r.aero(3) * sn + r.aero(4) * c);
+      ev.means(5) += w * r.aero(5);
+      const int own = (j + b * nt / blades_) % nt;  // blade b's azimuth on the grid
+      for (int h = 0; h < std::min(3, basis_.size()); ++h) ev.means(6 + h) += basis_.P()(h, own) * r.tip_flap / (span * B);
+    }
   return ev;
 }
 
@@ -208,55 +272,68 @@ Eigen::VectorXd trim_residual(const TrimProblem& t, const Eigen::Matrix<double, 
 }  // namespace
 
 Eigen::VectorXd PeriodicProblem::residual(const PeriodicSolution& s, const Evaluation& ev) const {
-  const ModalModel& m = *blade_.modal;
-  const int NH = basis_.size(), NX = xbasis_.size(), nt = basis_.samples();
-  const double W = m.omega;
+  const int NX = xbasis_.size(), nt = basis_.samples();
   const Eigen::MatrixXd D = basis_.D();
-  Eigen::MatrixXd Qt(n_, nt);
-  for (int j = 0; j < nt; ++j) Qt.col(j) = ev.at[static_cast<std::size_t>(j)].Q;
-  const Eigen::MatrixXd Rs = W * W * s.E * (D * D).transpose() + W * m.D * s.E * D.transpose() + m.lambda.asDiagonal() * s.E -
-                             Qt * basis_.P().transpose();
+  const Eigen::MatrixXd D2t = (D * D).transpose();
+  const Eigen::VectorXd Rt = trim_residual(trim_, ev.means, s.c, blade_.front().thrust_scale, blade_.front().env.radius,
+                                           blade_.front().env.density, flight_speed(blade_.front().env, s.c.shaft));
+  Eigen::VectorXd out(ns_ + nx_ * NX + Rt.size());
+  for (int b = 0; b < solved(); ++b) {
+    const ModalModel& m = *blade(b).modal;
+    const int n = n_[static_cast<std::size_t>(b)];
+    const double W = m.omega;
+    const Eigen::MatrixXd& E = modal(s, b);
+    Eigen::MatrixXd Qt(n, nt);
+    for (int j = 0; j < nt; ++j) Qt.col(j) = ev.at[static_cast<std::size_t>(b)][static_cast<std::size_t>(j)].Q;
+    const Eigen::MatrixXd Rs =
+        W * W * E * D2t + W * m.D * E * D.transpose() + m.lambda.asDiagonal() * E - Qt * basis_.P().transpose();
+    out.segment(offset_[static_cast<std::size_t>(b)], Rs.size()) = Eigen::Map<const Eigen::VectorXd>(Rs.data(), Rs.size());
+  }
   Eigen::MatrixXd Rx = Eigen::MatrixXd::Zero(nx_, NX);
   if (nx_ > 0) {
-    const RotorFlow flow = rotor_flow(blade_.env, s.c.shaft);
+    const InflowModel& inflow = *blade_.front().inflow;
+    const RotorFlow flow = rotor_flow(blade_.front().env, s.c.shaft);
     const Eigen::MatrixXd Xd = s.X * xbasis_.D().transpose();
     Eigen::MatrixXd rt(nx_, nt);
     for (int j = 0; j < nt; ++j) {
       const Eigen::VectorXd x = s.X * xbasis_.S().row(j).transpose();
       const Eigen::VectorXd xd = Xd * xbasis_.S().row(j).transpose();
-      rt.col(j) = blade_.inflow->residual(x, xd, ev.tau[static_cast<std::size_t>(j)], flow);
+      rt.col(j) = inflow.residual(x, xd, ev.tau[static_cast<std::size_t>(j)], flow);
     }
     Rx = rt * xbasis_.P().transpose();
   }
-  const Eigen::VectorXd Rt = trim_residual(trim_, ev.means, s.c, blade_.thrust_scale, blade_.env.radius, blade_.env.density,
-                                           flight_speed(blade_.env, s.c.shaft));
-  Eigen::VectorXd out(n_ * NH + nx_ * NX + Rt.size());
-  out << Eigen::Map<const Eigen::VectorXd>(Rs.data(), Rs.size()), Eigen::Map<const Eigen::VectorXd>(Rx.data(), Rx.size()), Rt;
+  out.segment(ns_, Rx.size()) = Eigen::Map<const Eigen::VectorXd>(Rx.data(), Rx.size());
+  out.tail(Rt.size()) = Rt;
   return out;
 }
 
 Eigen::VectorXd PeriodicProblem::residual(const PeriodicSolution& s) const { return residual(s, evaluate(s, false)); }
 
 Eigen::VectorXd PeriodicProblem::weights() const {
-  const ModalModel& m = *blade_.modal;
   const int NH = basis_.size(), NX = xbasis_.size();
   const int nu = static_cast<int>(unknown_controls().size());
-  Eigen::VectorXd w(n_ * NH + nx_ * NX + nu);
-  const double floor = 1e-2 * m.omega * m.omega;  // neutral modes (a lag hinge on the shaft)
-  for (int h = 0; h < NH; ++h)
-    for (int i = 0; i < n_; ++i) w(i + n_ * h) = mode_scale_(i) / std::max(m.lambda(i), floor);
-  w.segment(n_ * NH, nx_ * NX).setOnes();
+  Eigen::VectorXd w(ns_ + nx_ * NX + nu);
+  for (int b = 0; b < solved(); ++b) {
+    const ModalModel& m = *blade(b).modal;
+    const auto bb = static_cast<std::size_t>(b);
+    const double floor = 1e-2 * m.omega * m.omega;  // neutral modes (a lag hinge on the shaft)
+    for (int h = 0; h < NH; ++h)
+      for (int i = 0; i < n_[bb]; ++i) w(offset_[bb] + i + n_[bb] * h) = mode_scale_[bb](i) / std::max(m.lambda(i), floor);
+  }
+  w.segment(ns_, nx_ * NX).setOnes();
   w.tail(nu).setOnes();
   return w;
 }
 
 void PeriodicProblem::apply(PeriodicSolution& s, const Eigen::VectorXd& dz, double a) const {
   const int NH = basis_.size(), NX = xbasis_.size();
-  s.E += a * Eigen::Map<const Eigen::MatrixXd>(dz.data(), n_, NH);
-  s.X += a * Eigen::Map<const Eigen::MatrixXd>(dz.data() + n_ * NH, nx_, NX);
+  for (int b = 0; b < solved(); ++b)
+    modal(s, b) += a * Eigen::Map<const Eigen::MatrixXd>(dz.data() + offset_[static_cast<std::size_t>(b)],
+                                                         n_[static_cast<std::size_t>(b)], NH);
+  s.X += a * Eigen::Map<const Eigen::MatrixXd>(dz.data() + ns_, nx_, NX);
   const std::vector<int> u = unknown_controls();
   for (std::size_t k = 0; k < u.size(); ++k) {
-    const double d = a * dz(n_ * NH + nx_ * NX + static_cast<Eigen::Index>(k));
+    const double d = a * dz(ns_ + nx_ * NX + static_cast<Eigen::Index>(k));
     switch (u[k]) {
       case 0: s.c.theta0 += d; break;
       case 1: s.c.theta1c += d; break;
@@ -269,22 +346,20 @@ void PeriodicProblem::apply(PeriodicSolution& s, const Eigen::VectorXd& dz, doub
 double PeriodicProblem::step_norm(const Eigen::VectorXd& dz) const {
   const int NH = basis_.size();
   double out = 0.0;
-  for (int h = 0; h < NH; ++h)
-    for (int i = 0; i < n_; ++i) out = std::max(out, std::abs(dz(i + n_ * h)) * mode_scale_(i));
-  for (Eigen::Index k = n_ * NH; k < dz.size(); ++k) out = std::max(out, std::abs(dz(k)));
+  for (int b = 0; b < solved(); ++b) {
+    const auto bb = static_cast<std::size_t>(b);
+    for (int h = 0; h < NH; ++h)
+      for (int i = 0; i < n_[bb]; ++i) out = std::max(out, std::abs(dz(offset_[bb] + i + n_[bb] * h)) * mode_scale_[bb](i));
+  }
+  for (Eigen::Index k = ns_; k < dz.size(); ++k) out = std::max(out, std::abs(dz(k)));
   return out;
 }
 
-PeriodicSolution PeriodicProblem::solve(PeriodicSolution s, bool keep_jacobian) const {
-  const ModalModel& m = *blade_.modal;
-  const int NH = basis_.size(), NX = xbasis_.size(), nt = basis_.samples();
-  if (s.E.rows() != n_ || s.E.cols() != NH || s.X.rows() != nx_ || s.X.cols() != NX)
-    throw InputError("", "periodic solution", "start of another problem");
+Eigen::MatrixXd PeriodicProblem::jacobian(const PeriodicSolution& s, const Evaluation& ev, const Eigen::VectorXd& R) const {
+  const int NH = basis_.size(), NX = xbasis_.size(), nt = basis_.samples(), B = solved();
   const std::vector<int> u = unknown_controls();
   const int nu = static_cast<int>(u.size());
-  const int ns = n_ * NH, nxs = nx_ * NX, nz = ns + nxs + nu;
-  const double W = m.omega;
-  const Eigen::VectorXd w = weights();
+  const int nxs = nx_ * NX, nz = ns_ + nxs + nu;
   const Eigen::MatrixXd& S = basis_.S();
   const Eigen::MatrixXd& S1 = basis_.S1();
   const Eigen::MatrixXd& P = basis_.P();
@@ -293,10 +368,140 @@ PeriodicSolution PeriodicProblem::solve(PeriodicSolution s, bool keep_jacobian) 
   const Eigen::MatrixXd& Sx = xbasis_.S();
   const Eigen::MatrixXd& Sx1 = xbasis_.S1();
   const Eigen::MatrixXd& Px = xbasis_.P();
-  const double N = blades_;
+  // Identical blades: blade 0 stands for all N in the inflow forcing and the means (their harmonics
+  // are multiples of N, where the shifted copies add up to N times blade 0).
+  const double copies = dissimilar() ? 1.0 : blades_;
   const double span = trim_.flap_span;
+  const BladeAero& b0 = blade_.front();
+  const InflowModel& inflow = *b0.inflow;
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(nz, nz);
+  // Structure, linear part.
+  for (int b = 0; b < B; ++b) {
+    const ModalModel& m = *blade(b).modal;
+    const int n = n_[static_cast<std::size_t>(b)], o = offset_[static_cast<std::size_t>(b)];
+    const double W = m.omega;
+    for (int h = 0; h < NH; ++h)
+      for (int g = 0; g < NH; ++g) {
+        auto blk = J.block(o + n * h, o + n * g, n, n);
+        if (D2(h, g) != 0.0) blk.diagonal().array() += W * W * D2(h, g);
+        if (D(h, g) != 0.0) blk += W * D(h, g) * m.D;
+        if (h == g) blk.diagonal() += m.lambda;
+      }
+  }
+  const RotorFlow flow = rotor_flow(b0.env, s.c.shaft);
+  Eigen::Matrix<double, kMeans, Eigen::Dynamic> ME = Eigen::MatrixXd::Zero(kMeans, ns_);
+  Eigen::Matrix<double, kMeans, Eigen::Dynamic> MX = Eigen::MatrixXd::Zero(kMeans, nxs);
+  for (int j = 0; j < nt; ++j) {
+    // Inflow: d g / d x by differences of the (cheap) inflow residual, and the forcing's d/dx.
+    Eigen::MatrixXd dg(nx_, nx_), Fx = Eigen::MatrixXd::Zero(nx_, nx_);
+    if (nx_ > 0) {
+      const Eigen::VectorXd x = s.X * Sx.row(j).transpose();
+      const Eigen::VectorXd z = Eigen::VectorXd::Zero(nx_);
+      const Eigen::VectorXd g0 = inflow.residual(x, z, z, flow);
+      for (int c = 0; c < nx_; ++c) {
+        Eigen::VectorXd xp = x;
+        const double hstep = 1e-7 * std::max(1e-2, std::abs(x(c)));
+        xp(c) += hstep;
+        dg.col(c) = (inflow.residual(xp, z, z, flow) - g0) / hstep;
+      }
+      for (int b = 0; b < B; ++b) Fx += copies * ev.at[static_cast<std::size_t>(b)][static_cast<std::size_t>(j)].F_x;
+      const Eigen::MatrixXd& Mi = inflow.mass();
+      for (int hx = 0; hx < NX; ++hx) {
+        const double a = Px(hx, j);
+        if (a == 0.0) continue;
+        for (int g = 0; g < NX; ++g) {
+          auto blk = J.block(ns_ + nx_ * hx, ns_ + nx_ * g, nx_, nx_);
+          if (Sx1(j, g) != 0.0 && Mi.size()) blk += a * Sx1(j, g) * Mi;
+          if (Sx(j, g) != 0.0) blk += a * Sx(j, g) * (dg - Fx);
+        }
+      }
+    }
+    for (int b = 0; b < B; ++b) {
+      const InstantResult& r = ev.at[static_cast<std::size_t>(b)][static_cast<std::size_t>(j)];
+      const int n = n_[static_cast<std::size_t>(b)], o = offset_[static_cast<std::size_t>(b)];
+      // Structure rows of blade b.
+      for (int h = 0; h < NH; ++h) {
+        const double a = P(h, j);
+        if (a == 0.0) continue;
+        for (int g = 0; g < NH; ++g) {
+          const double c0 = a * S(j, g), c1 = a * S1(j, g);
+          if (c0 != 0.0) J.block(o + n * h, o + n * g, n, n) -= c0 * r.Q_eta;
+          if (c1 != 0.0) J.block(o + n * h, o + n * g, n, n) -= c1 * r.Q_deta;
+        }
+        for (int g = 0; g < NX && nx_ > 0; ++g) J.block(o + n * h, ns_ + nx_ * g, n, nx_) -= a * Sx(j, g) * r.Q_x;
+      }
+      // Inflow rows: the forcing's dependence on blade b's motion.
+      for (int hx = 0; hx < NX && nx_ > 0; ++hx) {
+        const double a = Px(hx, j);
+        if (a == 0.0) continue;
+        for (int g = 0; g < NH; ++g) {
+          const double c0 = a * S(j, g), c1 = a * S1(j, g);
+          if (c0 != 0.0) J.block(ns_ + nx_ * hx, o + n * g, nx_, n) -= copies * c0 * r.F_eta;
+          if (c1 != 0.0) J.block(ns_ + nx_ * hx, o + n * g, nx_, n) -= copies * c1 * r.F_deta;
+        }
+      }
+      // Rotor means: d/dE and d/dX through the aerodynamic resultants and the tip displacement.
+      if (nu > 0) {
+        const double psi = basis_.psi(j) + 2.0 * std::numbers::pi * b / blades_;
+        const double c = std::cos(psi), sn = std::sin(psi), wj = copies / nt;
+        const int own = (j + b * nt / blades_) % nt;
+        Eigen::Matrix<double, kMeans, 7> T = Eigen::Matrix<double, kMeans, 7>::Zero();
+        T(0, 0) = wj * c, T(0, 1) = -wj * sn, T(1, 0) = wj * sn, T(1, 1) = wj * c, T(2, 2) = wj;
+        T(3, 3) = wj * c, T(3, 4) = -wj * sn, T(4, 3) = wj * sn, T(4, 4) = wj * c, T(5, 5) = wj;
+        for (int h = 0; h < std::min(3, NH); ++h) T(6 + h, 6) = P(h, own) / (span * B);
+        Eigen::MatrixXd Ae(7, n), Ad(7, n), Axm(7, nx_);
+        Ae << r.A_eta, blade(b).at->G_tip.row(2);
+        Ad << r.A_deta, Eigen::RowVectorXd::Zero(n);
+        Axm << r.A_x, Eigen::RowVectorXd::Zero(nx_);
+        const Eigen::MatrixXd TAe = T * Ae, TAd = T * Ad, TAx = T * Axm;
+        for (int g = 0; g < NH; ++g) ME.middleCols(o + n * g, n) += S(j, g) * TAe + S1(j, g) * TAd;
+        for (int g = 0; g < NX && nx_ > 0; ++g) MX.middleCols(nx_ * g, nx_) += Sx(j, g) * TAx;
+      }
+    }
+  }
+  if (nu > 0) {
+    // Trim rows: the trim residual is a function of the means (and the controls).
+    auto trim_of = [&](const Eigen::Matrix<double, kMeans, 1>& mv) {
+      return trim_residual(trim_, mv, s.c, b0.thrust_scale, b0.env.radius, b0.env.density, flight_speed(b0.env, s.c.shaft));
+    };
+    const Eigen::VectorXd t0 = trim_of(ev.means);
+    Eigen::MatrixXd dt(nu, kMeans);
+    for (int k = 0; k < kMeans; ++k) {
+      Eigen::Matrix<double, kMeans, 1> mp = ev.means;
+      const double hstep = 1e-7 * std::max({1.0, std::abs(mp(k)), b0.thrust_scale * 1e-6});
+      mp(k) += hstep;
+      dt.col(k) = (trim_of(mp) - t0) / hstep;
+    }
+    J.block(ns_ + nxs, 0, nu, ns_) = dt * ME;
+    if (nxs) J.block(ns_ + nxs, ns_, nu, nxs) = dt * MX;
+    // Controls: differences of the whole residual.
+    for (int k = 0; k < nu; ++k) {
+      PeriodicSolution sp = s;
+      const double hstep = 1e-6;
+      switch (u[static_cast<std::size_t>(k)]) {
+        case 0: sp.c.theta0 += hstep; break;
+        case 1: sp.c.theta1c += hstep; break;
+        case 2: sp.c.theta1s += hstep; break;
+        default: sp.c.shaft += hstep; break;
+      }
+      J.col(ns_ + nxs + k) = (residual(sp) - R) / hstep;
+    }
+  }
+  return J;
+}
 
-  Eigen::PartialPivLU<Eigen::MatrixXd>& lu = lu_;
+PeriodicSolution PeriodicProblem::solve(PeriodicSolution s, bool keep_jacobian) const {
+  const int NH = basis_.size(), NX = xbasis_.size();
+  bool sizes = s.E.rows() == n_[0] && s.E.cols() == NH && s.X.rows() == nx_ && s.X.cols() == NX &&
+               static_cast<int>(s.E_rest.size()) == solved() - 1;
+  for (int b = 1; sizes && b < solved(); ++b)
+    sizes = modal(s, b).rows() == n_[static_cast<std::size_t>(b)] && modal(s, b).cols() == NH;
+  if (!sizes) throw InputError("", "periodic solution", "start of another problem");
+  const int nu = static_cast<int>(unknown_controls().size());
+  const int nz = ns_ + nx_ * NX + nu;
+  const Eigen::VectorXd w = weights();
+
+  JacobianLU& lu = lu_;
   bool fresh = !(keep_jacobian && have_lu_ && lu_.rows() == nz);
   Evaluation ev = evaluate(s, fresh);
   Eigen::VectorXd R = residual(s, ev);
@@ -308,105 +513,7 @@ PeriodicSolution PeriodicProblem::solve(PeriodicSolution s, bool keep_jacobian) 
   // evaluations per station and azimuth; near the solution one Jacobian serves several steps).
   for (int it = 0; it < opt_.max_iterations; ++it) {
     if (fresh) {
-      Eigen::MatrixXd J = Eigen::MatrixXd::Zero(nz, nz);
-      // Structure, linear part.
-      for (int h = 0; h < NH; ++h)
-        for (int g = 0; g < NH; ++g) {
-          auto blk = J.block(n_ * h, n_ * g, n_, n_);
-          if (D2(h, g) != 0.0) blk.diagonal().array() += W * W * D2(h, g);
-          if (D(h, g) != 0.0) blk += W * D(h, g) * m.D;
-          if (h == g) blk.diagonal() += m.lambda;
-        }
-      // Inflow: d g / d x by differences of the (cheap) inflow residual.
-      const RotorFlow flow = rotor_flow(blade_.env, s.c.shaft);
-      Eigen::Matrix<double, kMeans, Eigen::Dynamic> ME = Eigen::MatrixXd::Zero(kMeans, ns);
-      Eigen::Matrix<double, kMeans, Eigen::Dynamic> MX = Eigen::MatrixXd::Zero(kMeans, nxs);
-      for (int j = 0; j < nt; ++j) {
-        const InstantResult& r = ev.at[static_cast<std::size_t>(j)];
-        // Structure rows.
-        for (int h = 0; h < NH; ++h) {
-          const double a = P(h, j);
-          if (a == 0.0) continue;
-          for (int g = 0; g < NH; ++g) {
-            const double b = a * S(j, g), b1 = a * S1(j, g);
-            if (b != 0.0) J.block(n_ * h, n_ * g, n_, n_) -= b * r.Q_eta;
-            if (b1 != 0.0) J.block(n_ * h, n_ * g, n_, n_) -= b1 * r.Q_deta;
-          }
-          for (int g = 0; g < NX && nx_ > 0; ++g) J.block(n_ * h, ns + nx_ * g, n_, nx_) -= a * Sx(j, g) * r.Q_x;
-        }
-        // Inflow rows.
-        if (nx_ > 0) {
-          const Eigen::VectorXd x = s.X * Sx.row(j).transpose();
-          const Eigen::VectorXd g0 = blade_.inflow->residual(x, Eigen::VectorXd::Zero(nx_), Eigen::VectorXd::Zero(nx_), flow);
-          Eigen::MatrixXd dg(nx_, nx_);
-          for (int c = 0; c < nx_; ++c) {
-            Eigen::VectorXd xp = x;
-            const double hstep = 1e-7 * std::max(1e-2, std::abs(x(c)));
-            xp(c) += hstep;
-            dg.col(c) = (blade_.inflow->residual(xp, Eigen::VectorXd::Zero(nx_), Eigen::VectorXd::Zero(nx_), flow) - g0) / hstep;
-          }
-          const Eigen::MatrixXd& Mi = blade_.inflow->mass();
-          for (int hx = 0; hx < NX; ++hx) {
-            const double a = Px(hx, j);
-            if (a == 0.0) continue;
-            for (int g = 0; g < NX; ++g) {
-              auto blk = J.block(ns + nx_ * hx, ns + nx_ * g, nx_, nx_);
-              if (Sx1(j, g) != 0.0 && Mi.size()) blk += a * Sx1(j, g) * Mi;
-              if (Sx(j, g) != 0.0) blk += a * Sx(j, g) * (dg - N * r.F_x);
-            }
-            for (int g = 0; g < NH; ++g) {
-              const double b = a * S(j, g), b1 = a * S1(j, g);
-              if (b != 0.0) J.block(ns + nx_ * hx, n_ * g, nx_, n_) -= N * b * r.F_eta;
-              if (b1 != 0.0) J.block(ns + nx_ * hx, n_ * g, nx_, n_) -= N * b1 * r.F_deta;
-            }
-          }
-        }
-        // Rotor means: d/dE and d/dX through the aerodynamic resultants and the tip displacement.
-        if (nu > 0) {
-          const double c = std::cos(basis_.psi(j)), sn = std::sin(basis_.psi(j)), wj = N / nt;
-          Eigen::Matrix<double, kMeans, 7> T = Eigen::Matrix<double, kMeans, 7>::Zero();
-          T(0, 0) = wj * c, T(0, 1) = -wj * sn, T(1, 0) = wj * sn, T(1, 1) = wj * c, T(2, 2) = wj;
-          T(3, 3) = wj * c, T(3, 4) = -wj * sn, T(4, 3) = wj * sn, T(4, 4) = wj * c, T(5, 5) = wj;
-          for (int h = 0; h < std::min(3, NH); ++h) T(6 + h, 6) = P(h, j) / span;
-          Eigen::MatrixXd Ae(7, n_), Ad(7, n_), Axm(7, nx_);
-          Ae << r.A_eta, blade_.at->G_tip.row(2);
-          Ad << r.A_deta, Eigen::RowVectorXd::Zero(n_);
-          Axm << r.A_x, Eigen::RowVectorXd::Zero(nx_);
-          const Eigen::MatrixXd TAe = T * Ae, TAd = T * Ad, TAx = T * Axm;
-          for (int g = 0; g < NH; ++g) ME.middleCols(n_ * g, n_) += S(j, g) * TAe + S1(j, g) * TAd;
-          for (int g = 0; g < NX && nx_ > 0; ++g) MX.middleCols(nx_ * g, nx_) += Sx(j, g) * TAx;
-        }
-      }
-      if (nu > 0) {
-        // Trim rows: the trim residual is a function of the means (and the controls).
-        const Eigen::VectorXd t0 = trim_residual(trim_, ev.means, s.c, blade_.thrust_scale, blade_.env.radius, blade_.env.density,
-                                                 flight_speed(blade_.env, s.c.shaft));
-        Eigen::MatrixXd dt(nu, kMeans);
-        for (int k = 0; k < kMeans; ++k) {
-          Eigen::Matrix<double, kMeans, 1> mp = ev.means;
-          const double hstep = 1e-7 * std::max({1.0, std::abs(mp(k)), blade_.thrust_scale * 1e-6});
-          mp(k) += hstep;
-          dt.col(k) = (trim_residual(trim_, mp, s.c, blade_.thrust_scale, blade_.env.radius, blade_.env.density,
-                                     flight_speed(blade_.env, s.c.shaft)) -
-                       t0) /
-                      hstep;
-        }
-        J.block(ns + nxs, 0, nu, ns) = dt * ME;
-        if (nxs) J.block(ns + nxs, ns, nu, nxs) = dt * MX;
-        // Controls: differences of the whole residual.
-        for (int k = 0; k < nu; ++k) {
-          PeriodicSolution sp = s;
-          const double hstep = 1e-6;
-          switch (u[static_cast<std::size_t>(k)]) {
-            case 0: sp.c.theta0 += hstep; break;
-            case 1: sp.c.theta1c += hstep; break;
-            case 2: sp.c.theta1s += hstep; break;
-            default: sp.c.shaft += hstep; break;
-          }
-          J.col(ns + nxs + k) = (residual(sp) - R) / hstep;
-        }
-      }
-      lu.compute(J);
+      lu.compute(jacobian(s, ev, R), offset_, ns_);
       have_lu_ = true;
     }
     const Eigen::VectorXd dz = -lu.solve(R);

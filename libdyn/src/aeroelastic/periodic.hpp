@@ -8,7 +8,12 @@
 // the Galerkin projections of the modal equations (modal_model.hpp) and of the inflow state
 // equations (inflow.hpp) on those harmonics, evaluated on a uniform azimuth grid of blade 0 (the
 // other blades are blade 0 shifted by 2 pi k / N, so the inflow forcing at psi_j sums blade 0 at
-// psi_j + 2 pi k / N), and the trim targets. Jacobian: exact for the linear structure and the
+// psi_j + 2 pi k / N), and the trim targets.
+//
+// Dissimilar blades (a BladeAero per blade): every blade has its own modal harmonics, evaluated at
+// its own azimuth psi_j + 2 pi k / N at time point j; the inflow states carry every harmonic 0..H
+// (the wake no longer repeats N times a revolution), their forcing and the rotor means sum the
+// blades at the same time point. Jacobian: exact for the linear structure and the
 // harmonic structure, station-local finite differences for the aerodynamics (blade_aero.hpp), whole-
 // residual finite differences for the controls. Newton steps are damped by a backtracking line search.
 #include <vector>
@@ -41,7 +46,9 @@ struct PeriodicOptions {
 };
 
 struct PeriodicSolution {
-  Eigen::MatrixXd E;  // modal harmonics (n x coefficients)
+  Eigen::MatrixXd E;  // modal harmonics of blade 0 (n x coefficients)
+  /// Dissimilar blades: the modal harmonics of blades 1..N-1 (empty: identical blades).
+  std::vector<Eigen::MatrixXd> E_rest;
   Eigen::MatrixXd X;  // inflow harmonics (states x coefficients)
   Controls c;
   bool converged = false;
@@ -51,18 +58,49 @@ struct PeriodicSolution {
   double trim_residual = 0.0;  // largest scaled trim residual
 };
 
+/// The factorised Newton Jacobian. With dissimilar blades the blades' structure blocks couple to one
+/// another only through the inflow and the controls (the border), so each block is factorised alone
+/// and the border through its Schur complement: N factorisations of one blade's size instead of one
+/// of N times it (about N^2 times fewer operations for a small border); with one block, a plain LU.
+class JacobianLU {
+ public:
+  /// J with diagonal blocks starting at `starts` (the blades), the border from `border` on.
+  void compute(const Eigen::MatrixXd& J, const std::vector<int>& starts, int border);
+  Eigen::VectorXd solve(const Eigen::VectorXd& r) const;
+  Eigen::Index rows() const { return n_; }
+
+ private:
+  Eigen::Index n_ = 0;
+  std::vector<int> starts_;
+  int border_ = 0;
+  Eigen::PartialPivLU<Eigen::MatrixXd> full_;              // one block: J itself
+  std::vector<Eigen::PartialPivLU<Eigen::MatrixXd>> blk_;  // the blades' blocks A_b
+  Eigen::MatrixXd Y_;                                      // A^-1 C (C: the blocks' border columns)
+  Eigen::MatrixXd R_;                                      // the border rows over the blocks
+  Eigen::PartialPivLU<Eigen::MatrixXd> schur_;             // S - R A^-1 C
+};
+
 /// The discretised problem of one condition.
 class PeriodicProblem {
  public:
   PeriodicProblem(const BladeAero& blade, int blades, const TrimProblem& trim, const PeriodicOptions& options);
+  /// Dissimilar blades: one BladeAero per blade (blades.size() == N); one entry: identical blades.
+  PeriodicProblem(std::vector<BladeAero> blades, int N, const TrimProblem& trim, const PeriodicOptions& options);
 
   /// Azimuth points of the problem's grid for these options, blades and inflow model.
-  static int grid_points(const PeriodicOptions& o, int blades, const InflowModel& inflow);
+  static int grid_points(const PeriodicOptions& o, int blades, const InflowModel& inflow, bool dissimilar = false);
 
   const FourierBasis& basis() const { return basis_; }
   const FourierBasis& inflow_basis() const { return xbasis_; }
   int blades() const { return blades_; }
-  const BladeAero& blade() const { return blade_; }
+  /// True when every blade is solved (blade_differences), false when blade 0 stands for all.
+  bool dissimilar() const { return blade_.size() > 1; }
+  /// Blade b's evaluation (0 when the blades are identical).
+  const BladeAero& blade(int b = 0) const { return blade_[dissimilar() ? static_cast<std::size_t>(b) : 0]; }
+  /// Blade b's modal harmonics in a solution.
+  const Eigen::MatrixXd& modal(const PeriodicSolution& s, int b) const {
+    return b == 0 || !dissimilar() ? s.E : s.E_rest[static_cast<std::size_t>(b - 1)];
+  }
 
   /// A first state: zero response, the inflow of momentum theory at ct_guess, the given controls.
   PeriodicSolution initial(const Controls& c, double ct_guess) const;
@@ -74,10 +112,11 @@ class PeriodicProblem {
   PeriodicSolution solve(PeriodicSolution start, bool keep_jacobian) const;
   PeriodicSolution solve(PeriodicSolution start) const { return solve(std::move(start), false); }
 
-  /// Blade 0 at grid point j of a solution.
-  InstantState instant(const PeriodicSolution& s, int j) const;
-  /// Blade 0 at any azimuth psi of a solution.
-  InstantState instant_at(const PeriodicSolution& s, double psi) const;
+  /// Blade b (0 when identical) at grid point j of a solution: at azimuth psi_j + 2 pi b / N, with the
+  /// inflow states of time point j and its pitch offset in the controls.
+  InstantState instant(const PeriodicSolution& s, int j, int b = 0) const;
+  /// The same at any azimuth psi of blade 0.
+  InstantState instant_at(const PeriodicSolution& s, double psi, int b = 0) const;
 
   /// Unsteady increments of the section coefficients, frozen: deltas[j][i] at grid point j and station
   /// i (unsteady_sections.hpp); the evaluation adds them to the static coefficients (empty: none).
@@ -99,21 +138,28 @@ class PeriodicProblem {
   Evaluation evaluate(const PeriodicSolution& s, bool jacobian) const;
   Eigen::VectorXd residual(const PeriodicSolution& s, const Evaluation& ev) const;
   Eigen::VectorXd residual(const PeriodicSolution& s) const;
+  /// The Newton Jacobian at s (ev: its evaluation with the derivatives, R: its residual).
+  Eigen::MatrixXd jacobian(const PeriodicSolution& s, const Evaluation& ev, const Eigen::VectorXd& R) const;
   Eigen::VectorXd weights() const;  // residual scaling
   std::vector<int> unknown_controls() const;
   void apply(PeriodicSolution& s, const Eigen::VectorXd& dz, double a) const;
   double step_norm(const Eigen::VectorXd& dz) const;
 
-  BladeAero blade_;
+  int solved() const { return static_cast<int>(blade_.size()); }  // blades with their own unknowns
+  Eigen::MatrixXd& modal(PeriodicSolution& s, int b) const { return b == 0 ? s.E : s.E_rest[static_cast<std::size_t>(b - 1)]; }
+
+  std::vector<BladeAero> blade_;  // one, or one per blade
   int blades_;
   TrimProblem trim_;
   PeriodicOptions opt_;
   FourierBasis basis_, xbasis_;
-  int n_ = 0, nx_ = 0;
-  Eigen::VectorXd mode_scale_;                            // tip displacement per unit modal coordinate [m]
+  std::vector<int> n_;                       // modes of each solved blade
+  std::vector<int> offset_;                  // where each solved blade's unknowns start (harmonic-major blocks)
+  int ns_ = 0, nx_ = 0;                      // structure unknowns of all solved blades; inflow states
+  std::vector<Eigen::VectorXd> mode_scale_;  // per solved blade: scaled size of each mode (tip displacement / R, rotation)
   std::vector<std::vector<AirfoilCoefficients>> deltas_;  // [grid point][station]; empty: quasi-steady
   std::vector<IncrementSource> sources_;                  // one per grid point, over deltas_
-  mutable Eigen::PartialPivLU<Eigen::MatrixXd> lu_;       // the last factorised Jacobian
+  mutable JacobianLU lu_;                                 // the last factorised Jacobian
   mutable bool have_lu_ = false;
 };
 

@@ -19,6 +19,13 @@ struct AeroSetup {
   int blades = 1;
   double omega = 0.0;  // [rad/s]
   BladeModel blade;    // with its pitch bearing (the collective is built in per linearisation)
+  /// Dissimilar blades (RotorModel::differences): every blade's model with its pitch bearing, and its
+  /// pitch offset [rad]; empty: identical blades, `blade` stands for all.
+  std::vector<BladeModel> dissimilar;
+  std::vector<double> pitch_offsets;
+  int solved_blades() const { return dissimilar.empty() ? 1 : blades; }
+  const BladeModel& blade_model(int b) const { return dissimilar.empty() ? blade : dissimilar[static_cast<std::size_t>(b)]; }
+  double pitch_offset(int b) const { return pitch_offsets.empty() ? 0.0 : pitch_offsets[static_cast<std::size_t>(b)]; }
   InflowModel inflow;
   /// inflow: vortex_wake: the wake and its frozen field (null for the other models); shared so that the
   /// const set-up's wake still moves between conditions.

@@ -58,13 +58,12 @@ RotorMarch::RotorMarch(const PeriodicProblem& pb, const Controls& c, double ct_g
                        const UnsteadySections* sections)
     : pb_(pb), b_(pb.blade()), o_(o), c_(c) {
   N_ = pb.blades();
-  n_ = b_.modal->size();
   nx_ = b_.inflow->size();
   steps_ = std::max(4 * N_, (o.steps_per_rev + N_ - 1) / N_ * N_);
   h_ = 2.0 * std::numbers::pi / steps_;
   const PeriodicSolution start = pb.initial(c, ct_guess);
   x_ = nx_ ? Eigen::VectorXd(start.X.col(0)) : Eigen::VectorXd();
-  eta_.assign(static_cast<std::size_t>(N_), Eigen::VectorXd::Zero(n_));
+  for (int k = 0; k < N_; ++k) eta_.push_back(Eigen::VectorXd::Zero(pb.blade(k).modal->size()));
   deta_ = eta_;
   dd_ = eta_;
   lu_.resize(static_cast<std::size_t>(N_));
@@ -79,7 +78,9 @@ RotorMarch::RotorMarch(const PeriodicProblem& pb, const Controls& c, double ct_g
 void RotorMarch::start_from(const PeriodicSolution& s) {
   c_ = s.c;
   for (int k = 0; k < N_; ++k) {
-    const InstantState st = pb_.instant_at(s, psi_ + 2.0 * std::numbers::pi * k / N_);
+    // Identical blades: blade k now is blade 0 a k-th of a revolution later.
+    const InstantState st =
+        pb_.dissimilar() ? pb_.instant_at(s, psi_, k) : pb_.instant_at(s, psi_ + 2.0 * std::numbers::pi * k / N_);
     eta_[static_cast<std::size_t>(k)] = st.eta;
     deta_[static_cast<std::size_t>(k)] = st.deta;
     if (k == 0 && nx_) x_ = st.x;
@@ -96,7 +97,7 @@ InstantState RotorMarch::state_at(int blade, double psi, const Eigen::VectorXd& 
   s.eta = e;
   s.deta = de;
   s.x = xs;
-  s.c = c;
+  s.c = blade_controls(c, pb_.blade(blade));
   s.motion = motion;
   if (!marching_.empty()) s.coefficients = &marching_[static_cast<std::size_t>(blade)];
   return s;
@@ -108,29 +109,25 @@ InstantState RotorMarch::state(int blade) const {
 }
 
 void RotorMarch::initial_accelerations() {
-  const ModalModel& m = *b_.modal;
-  const double W = m.omega;
   for (int k = 0; k < static_cast<int>(marching_.size()); ++k)
-    marching_[static_cast<std::size_t>(k)].start(station_flows(b_, state(k)));
+    marching_[static_cast<std::size_t>(k)].start(station_flows(pb_.blade(k), state(k)));
   tau_ = Eigen::VectorXd::Zero(nx_);
   dd_last_.clear();  // a new start: no history for the predictors
   for (int k = 0; k < N_; ++k) {
     const auto kk = static_cast<std::size_t>(k);
-    const InstantResult r = evaluate(b_, state(k), false);
+    const ModalModel& m = *pb_.blade(k).modal;
+    const double W = m.omega;
+    const InstantResult r = evaluate(pb_.blade(k), state(k), false);
     dd_[kk] = (r.Q - W * m.D * deta_[kk] - m.lambda.cwiseProduct(eta_[kk])) / (W * W);
     tau_ += r.F;
   }
 }
 
 void RotorMarch::step(const Controls& c1, const HubMotion* motion1) {
-  const ModalModel& m = *b_.modal;
   const InflowModel& inflow = *b_.inflow;
-  const double W = m.omega, h = h_;
+  const double W = b_.modal->omega, h = h_;
   const RotorFlow flow = rotor_flow(b_.env, c1.shaft);
-  const Eigen::VectorXd scale = mode_scales(b_);
   const double psi1 = psi_ + h;
-  auto accel_residual = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& e, const Eigen::VectorXd& de,
-                            const Eigen::VectorXd& Q) { return W * W * a + W * m.D * de + m.lambda.cwiseProduct(e) - Q; };
   // Predictors: the accelerations and the inflow rate extrapolated linearly from the last two steps
   // (the blades' Newton then starts an order of h closer, and a staggered step, max_sweeps = 1, sees
   // the inflow to O(h^3) instead of O(h^2)).
@@ -148,16 +145,22 @@ void RotorMarch::step(const Controls& c1, const HubMotion* motion1) {
     tau1.setZero();
     for (int k = 0; k < N_; ++k) {
       const auto kk = static_cast<std::size_t>(k);
+      const BladeAero& bk = pb_.blade(k);
+      const ModalModel& m = *bk.modal;
+      const int n = m.size();
+      const Eigen::VectorXd scale = mode_scales(bk);
+      auto accel_residual = [&](const Eigen::VectorXd& acc, const Eigen::VectorXd& e, const Eigen::VectorXd& de,
+                                const Eigen::VectorXd& Q) { return W * W * acc + W * m.D * de + m.lambda.cwiseProduct(e) - Q; };
       const bool refresh = sweep == 0 && (stale_[kk] || j_ % o_.jacobian_every == 0);
       Eigen::VectorXd F_last;  // the inflow forcing of the last evaluation
       bool settled = false;
       int it = 0;
       for (; it < kBladeNewton; ++it) {
         newmark(kk);
-        const InstantResult r = evaluate(b_, state_at(k, psi1, e1[kk], de1[kk], x1, c1, motion1), refresh && it == 0);
+        const InstantResult r = evaluate(bk, state_at(k, psi1, e1[kk], de1[kk], x1, c1, motion1), refresh && it == 0);
         F_last = r.F;
         if (refresh && it == 0) {
-          const Eigen::MatrixXd J = W * W * Eigen::MatrixXd::Identity(n_, n_) + 0.5 * h * (W * m.D - r.Q_deta) +
+          const Eigen::MatrixXd J = W * W * Eigen::MatrixXd::Identity(n, n) + 0.5 * h * (W * m.D - r.Q_deta) +
                                     0.25 * h * h * (Eigen::MatrixXd(m.lambda.asDiagonal()) - r.Q_eta);
           lu_[kk].compute(J);
         }
@@ -174,7 +177,7 @@ void RotorMarch::step(const Controls& c1, const HubMotion* motion1) {
       newmark(kk);
       // Settled: the last evaluation's state is the step's to within the tolerance, and so is its
       // forcing; otherwise evaluate again at the final state.
-      if (nx_) tau1 += settled ? F_last : evaluate(b_, state_at(k, psi1, e1[kk], de1[kk], x1, c1, motion1), false).F;
+      if (nx_) tau1 += settled ? F_last : evaluate(bk, state_at(k, psi1, e1[kk], de1[kk], x1, c1, motion1), false).F;
     }
     if (!inflow.dynamic()) break;
     // Trapezoidal inflow step with the new forcing: M (x1 - x)/h = (f(x) + f(x1))/2, f = tau - g.
@@ -219,35 +222,49 @@ MarchResult march_to_periodic(const PeriodicProblem& pb, const Controls& c, doub
   RotorMarch own(pb, c, ct_guess, o, sections);
   RotorMarch& rm = march ? *march : own;
   const BladeAero& b = pb.blade();
-  const int n = b.modal->size(), nx = b.inflow->size(), steps = rm.steps();
-  const Eigen::VectorXd scale = mode_scales(b);
+  const int nx = b.inflow->size(), steps = rm.steps();
+  const int B = pb.dissimilar() ? pb.blades() : 1;  // blades whose harmonics the solution holds
   const PeriodicSolution start = pb.initial(c, ct_guess);
   const FourierBasis& basis = pb.basis();
   const FourierBasis& xb = pb.inflow_basis();
+  std::vector<Eigen::VectorXd> scale;
+  for (int k = 0; k < B; ++k) scale.push_back(mode_scales(pb.blade(k)));
 
   MarchResult out;
-  Eigen::MatrixXd prevE = Eigen::MatrixXd::Zero(n, basis.size());
+  std::vector<Eigen::MatrixXd> prevE;
+  for (int k = 0; k < B; ++k) prevE.push_back(Eigen::MatrixXd::Zero(pb.blade(k).modal->size(), basis.size()));
+  auto solution_of = [&](const std::vector<Eigen::MatrixXd>& E) {
+    PeriodicSolution sol = start;
+    sol.E = E[0];
+    for (int k = 1; k < B; ++k) sol.E_rest[static_cast<std::size_t>(k - 1)] = E[static_cast<std::size_t>(k)];
+    return sol;
+  };
   for (int rev = 0; rev < o.max_revolutions; ++rev) {
-    Eigen::MatrixXd samples(n, steps);  // blade 0 eta at psi_j
+    std::vector<Eigen::MatrixXd> samples;  // each blade's eta at psi_j of blade 0
+    for (int k = 0; k < B; ++k) samples.emplace_back(pb.blade(k).modal->size(), steps);
     Eigen::MatrixXd xsamples(std::max(nx, 1), steps);
     Eigen::VectorXd tau_mean = Eigen::VectorXd::Zero(nx);
     for (int j = 0; j < steps; ++j) {
-      samples.col(j) = rm.eta(0);
+      for (int k = 0; k < B; ++k) samples[static_cast<std::size_t>(k)].col(j) = rm.eta(k);
       if (nx) xsamples.col(j) = rm.x();
       tau_mean += rm.tau() / steps;
       rm.step(c);
     }
-    const Eigen::MatrixXd E = basis.coefficients(samples);
+    std::vector<Eigen::MatrixXd> E;
     double change = 0.0;
-    for (int i = 0; i < n; ++i) change = std::max(change, (E.row(i) - prevE.row(i)).cwiseAbs().maxCoeff() * scale(i));
+    for (int k = 0; k < B; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      E.push_back(basis.coefficients(samples[kk]));
+      for (int i = 0; i < E[kk].rows(); ++i)
+        change = std::max(change, (E[kk].row(i) - prevE[kk].row(i)).cwiseAbs().maxCoeff() * scale[kk](i));
+    }
     prevE = E;
     out.revolutions = rev + 1;
     out.change = change;
     // Algebraic inflow: g(x) = mean forcing of the revolution.
     rm.settle_algebraic_inflow(tau_mean);
     if (rev > 2 && change < o.tolerance) {
-      out.solution = start;
-      out.solution.E = E;
+      out.solution = solution_of(E);
       Eigen::MatrixXd X = Eigen::MatrixXd::Zero(nx, xb.size());
       if (nx) {
         if (b.inflow->dynamic())
@@ -263,8 +280,7 @@ MarchResult march_to_periodic(const PeriodicProblem& pb, const Controls& c, doub
       return out;
     }
   }
-  out.solution = start;
-  out.solution.E = prevE;
+  out.solution = solution_of(prevE);
   out.solution.converged = false;
   out.solution.iterations = out.revolutions;
   out.solution.step = out.change;

@@ -63,7 +63,7 @@ class RotorMarch {
   const PeriodicProblem& pb_;
   const BladeAero& b_;
   TimeMarchOptions o_;
-  int N_ = 0, n_ = 0, nx_ = 0, steps_ = 0, j_ = 0;
+  int N_ = 0, nx_ = 0, steps_ = 0, j_ = 0;
   double h_ = 0.0, psi_ = 0.0;
   Controls c_;
   const HubMotion* motion_ = nullptr;
@@ -78,7 +78,8 @@ class RotorMarch {
 };
 
 struct MarchResult {
-  PeriodicSolution solution;  // harmonics of blade 0 over the last revolution (truncated to the problem's H)
+  PeriodicSolution
+      solution;  // harmonics of blade 0 (of every blade when dissimilar) over the last revolution (truncated to the problem's H)
   int revolutions = 0;
   double change = 0.0;  // last change between revolutions (scaled)
 };

@@ -180,6 +180,10 @@ struct FlightResult {
   LoadHarmonics hub_fixed;                                     // all blades, hub frame, harmonics 0..2N
   LoadHarmonics hub_rotating;                                  // one blade, rotating frame, harmonics 0..2N+1
   std::array<double, 6> vibratory{};                           // N/rev amplitudes: Fx/T, Fy/T, Fz/T, Mx/Q, My/Q, Mz/Q [-]
+  /// Dissimilar blades (RotorModel::differences): every blade's mean tip flap over the revolution,
+  /// blade 1 first [m] (the track; FORMATS.md `tracking`); empty for identical blades. The series
+  /// above (tip response, section loads, root loads, disk) are blade 1's.
+  std::vector<double> tracking_tip_flap_m;
   DiskData disk;
   std::vector<ModeSummary> modes;  // the rotating modes of the last linearisation
   int harmonics = 0, time_points = 0, inflow_states = 0;

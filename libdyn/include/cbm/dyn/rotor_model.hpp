@@ -1,6 +1,6 @@
 #pragma once
-// A rotor for dynamics (FORMATS.md section 6): the blade, the number of blades, the nominal speed and
-// the fan-plot sweep.
+// A rotor for dynamics (FORMATS.md section 6): the blade, the number of blades, the nominal speed,
+// the fan-plot sweep, and the blades that differ from the nominal one (section 7).
 #include <string>
 #include <vector>
 
@@ -15,6 +15,16 @@ struct FanPlotSweep {
   int modes = 8;      // modes followed
 };
 
+/// One blade that differs from the nominal one (FORMATS.md section 7 `blade_differences`): scales on
+/// its whole mass (sections, non-structural and tip mass) and on its 6x6 stiffness, and a pitch
+/// offset at the pitch bearing (a trim-tab or pitch-link setting: it adds to the control pitch).
+struct BladeDifference {
+  int blade = 1;                 // 1..blades
+  double mass_scale = 1.0;       // [-]
+  double stiffness_scale = 1.0;  // [-]
+  double pitch_offset_deg = 0.0;
+};
+
 struct RotorModel {
   std::string name;
   // Legal but suspicious input found while reading (unknown keys, unmodelled damping), each naming
@@ -24,6 +34,18 @@ struct RotorModel {
   BladeModel blade;
   double nominal_rpm = 0.0;  // [rev/min]
   FanPlotSweep fanplot;
+  /// Blades unlike the nominal one (empty: identical blades, blade 0 shifted in azimuth stands for all).
+  std::vector<BladeDifference> differences;
 };
+
+/// Checks the blade differences (blade numbers 1..blades, each once; scales positive and finite; the
+/// pitch offset finite and within +-10 deg); InputError naming `source` and the entry.
+void validate_differences(const RotorModel& rotor, const std::string& source);
+
+/// The difference of blade k (0-based; nominal when it has none).
+BladeDifference difference_of(const RotorModel& rotor, int k);
+
+/// The blade model of blade k (0-based): the nominal blade with its mass and stiffness scaled.
+BladeModel blade_of(const RotorModel& rotor, int k);
 
 }  // namespace cbm::dyn
