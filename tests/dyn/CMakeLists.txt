@@ -14,6 +14,7 @@ add_executable(test_dyn
   test_aero_gravity.cpp
   test_aero_wake.cpp
   test_manoeuvre.cpp
+  test_dissimilar.cpp
   test_nonstructural.cpp
   test_mode_kind.cpp
   test_mode_capacity.cpp
