@@ -1,6 +1,7 @@
 // `cbm hover ROTOR.yaml` and `cbm flight ROTOR.yaml` (FORMATS.md section 7): the aeroelastic response
 // of the rotor file's blade in hover (collective sweep or thrust targets) and in one trimmed forward-
 // flight condition. Analysis in libdyn (cbm/dyn/aeroelastic.hpp); here the options and the printing.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -11,6 +12,7 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "cbm/dyn/aeroelastic.hpp"
 #include "cbm/rotor/aero_outputs.hpp"
@@ -203,6 +205,11 @@ void add_flight(CLI::App& app) {
     std::cout << fmt::format("  {}/rev hub loads: Fx/T {:.5f}, Fy/T {:.5f}, Fz/T {:.5f}, Mx/Q {:.5f}, My/Q {:.5f}, Mz/Q {:.5f}\n",
                              f.blades, f.vibratory[0], f.vibratory[1], f.vibratory[2], f.vibratory[3], f.vibratory[4],
                              f.vibratory[5]);
+    if (!f.tracking_tip_flap_m.empty()) {
+      const auto [lo, hi] = std::minmax_element(f.tracking_tip_flap_m.begin(), f.tracking_tip_flap_m.end());
+      std::cout << fmt::format("  track (blade_differences): mean tip flap {:.4f} m per blade, split {:.4f} m\n",
+                               fmt::join(f.tracking_tip_flap_m, ", "), *hi - *lo);
+    }
     std::cout << "  modes:";
     for (const dyn::ModeSummary& m : f.modes)
       std::cout << fmt::format(" {} {} {:.2f}/rev;", dyn::to_string(m.kind), m.order, m.per_rev);
@@ -219,7 +226,7 @@ void add_flight(CLI::App& app) {
           f.wake->inflow_change, f.wake->geometry_residual, f.wake->converged ? "converged" : "NOT converged", f.wake->seconds);
     std::cout << "wrote " << (dir / "flight.json").string()
               << ", flight_airloads.csv, flight_tip_response.svg, flight_section_loads.svg, flight_hub_loads.svg, "
-                 "flight_disk_alpha.svg, flight_disk_m2cn.svg"
+              << (f.tracking_tip_flap_m.empty() ? "" : "flight_tracking.svg, ") << "flight_disk_alpha.svg, flight_disk_m2cn.svg"
               << (f.wake ? ", wake.json, wake_geometry.svg" : "") << '\n';
     if (opt->strength && f.converged) {
       const auto t2 = std::chrono::steady_clock::now();

@@ -6,6 +6,7 @@
 //    centrifugal force eps m S Omega^2 (S = integral of r over the blade: its first moment per unit
 //    mass per length) on the hub, turning with the heavy blade: a 1/rev in-plane force Fx = F cos psi,
 //    Fy = F sin psi (rigid-body mechanics); the other harmonics stay at the identical rotor's.
+//    With Leishman-Beddoes sections, within the delta-airloads iteration's tolerance.
 //  - Harmonic balance against time marching with one blade different (heavier, and a pitch offset):
 //    the same periodic solution, blade by blade (track) and in the 1/rev hub loads they create.
 //  - Bad differences: one-line errors naming the entry.
@@ -73,6 +74,34 @@ TEST(Dissimilar, NominalDifferencesReproduceIdenticalBlades) {
   ASSERT_EQ(all.tracking_tip_flap_m.size(), 4u);
   for (const double z : all.tracking_tip_flap_m) EXPECT_NEAR(z, all.tracking_tip_flap_m[0], 1e-9 * r.blade.radius);
   EXPECT_TRUE(same.tracking_tip_flap_m.empty());
+}
+
+TEST(Dissimilar, NominalDifferencesReproduceIdenticalBladesWithDynamicStall) {
+  // Leishman-Beddoes sections on every blade: the delta-airloads iteration of the dissimilar rotor
+  // takes another path to the same answer, within its tolerance on the increments (1e-5).
+  AeroRotor r = test::elastic_rotor(InflowKind::PittPeters, 4);
+  r.in.aero.lifting_line.unsteady = UnsteadyModel::LeishmanBeddoes;
+  FlightSpec f;
+  f.mu = 0.3;
+  f.shaft_deg = -5.0;
+  f.trim.type = TrimType::WindTunnel;
+  f.trim.ct = 0.008;
+  AeroelasticOptions o;
+  o.elements = 12;
+  const FlightResult same = analyse_flight(r, f, o);
+  ASSERT_TRUE(same.converged);
+  r.differences.push_back({3, 1.0, 1.0, 0.0});
+  const FlightResult all = analyse_flight(r, f, o);
+  ASSERT_TRUE(all.converged);
+  const double dc = std::max({std::abs(all.theta0_deg - same.theta0_deg), std::abs(all.theta1c_deg - same.theta1c_deg),
+                              std::abs(all.theta1s_deg - same.theta1s_deg)});
+  const double dv = std::abs(all.vibratory[2] - same.vibratory[2]) / same.vibratory[2];
+  std::printf(
+      "nominal differences, Leishman-Beddoes: controls %.1e deg, 4/rev Fz/T %.1e apart (%d, %d delta-airloads solutions)\n", dc,
+      dv, same.unsteady_iterations, all.unsteady_iterations);
+  // Measured 2.2e-7 deg and 1.3e-5: the coupling tolerance's size.
+  EXPECT_LT(dc, 2e-6);  // deg
+  EXPECT_LT(dv, 2e-4);
 }
 
 TEST(Dissimilar, HeavyBladeGivesTheMassImbalanceForce) {
@@ -153,8 +182,8 @@ TEST(Dissimilar, BadDifferencesNameTheEntry) {
   EXPECT_NE(message({{2, -1.0, 1.0, 0.0}}).find("mass_scale"), std::string::npos);
   EXPECT_NE(message({{2, 1.0, 0.0, 0.0}}).find("stiffness_scale"), std::string::npos);
   EXPECT_NE(message({{2, 1.0, 1.0, 30.0}}).find("pitch_offset_deg"), std::string::npos);
-  r.in.aero.lifting_line.unsteady = UnsteadyModel::LeishmanBeddoes;
-  EXPECT_NE(message({{2, 1.0, 1.0, 0.5}}).find("quasi-steady"), std::string::npos);
+  r.in.aero.inflow.kind = InflowKind::VortexWake;
+  EXPECT_NE(message({{2, 1.0, 1.0, 0.5}}).find("vortex_wake"), std::string::npos);
 }
 
 }  // namespace

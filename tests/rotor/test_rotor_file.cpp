@@ -115,6 +115,36 @@ TEST(RotorFileStrict, BlocksOfTheAeroelasticAnalysisAreKnown) {
   EXPECT_TRUE(warnings_of(t).empty()) << warnings_of(t).front();
 }
 
+TEST(RotorFileStrict, BladeDifferencesAreReadAndChecked) {
+  // FORMATS.md section 7: per-blade scales and pitch offsets; the other blades nominal.
+  const std::string list =
+      "blade_differences:\n  - {blade: 2, mass_scale: 1.02, stiffness_scale: 0.97, pitch_offset_deg: 0.2}\n"
+      "  - {blade: 4, mass_scale: 0.99}\n";
+  EXPECT_TRUE(warnings_of(rotor() + list).empty());
+  const RotorModel r = read_rotor_model(write("differences.yaml", rotor() + list));
+  ASSERT_EQ(r.differences.size(), 2u);
+  EXPECT_EQ(r.differences[0].blade, 2);
+  EXPECT_DOUBLE_EQ(r.differences[0].mass_scale, 1.02);
+  EXPECT_DOUBLE_EQ(r.differences[0].stiffness_scale, 0.97);
+  EXPECT_DOUBLE_EQ(r.differences[0].pitch_offset_deg, 0.2);
+  EXPECT_DOUBLE_EQ(r.differences[1].stiffness_scale, 1.0);
+  // Blade 3 is nominal; blade 2's sections and tip mass carry its scales.
+  EXPECT_DOUBLE_EQ(difference_of(r, 2).mass_scale, 1.0);
+  const BladeModel b2 = blade_of(r, 1);
+  EXPECT_DOUBLE_EQ(b2.stations[0].mass(0, 0), 1.02 * r.blade.stations[0].mass(0, 0));
+  EXPECT_DOUBLE_EQ(b2.stations[0].stiffness(3, 3), 0.97 * r.blade.stations[0].stiffness(3, 3));
+  EXPECT_DOUBLE_EQ(b2.tip_mass->mass, 1.02 * r.blade.tip_mass->mass);
+  EXPECT_NE(error_of(rotor() + "blade_differences:\n  - {blade: 5}\n").find("blade_differences[0].blade"), std::string::npos);
+  EXPECT_NE(error_of(rotor() + "blade_differences:\n  - {blade: 1}\n  - {blade: 1, mass_scale: 1.1}\n").find("listed twice"),
+            std::string::npos);
+  EXPECT_NE(error_of(rotor() + "blade_differences:\n  - {blade: 1, stiffness_scale: -1}\n").find("stiffness_scale"),
+            std::string::npos);
+  EXPECT_NE(error_of(rotor() + "blade_differences: {blade: 1}\n").find("expected a list"), std::string::npos);
+  const auto w = warnings_of(rotor() + "blade_differences:\n  - {blade: 1, mass_scal: 1.1}\n");
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("blade_differences[0].mass_scal"), std::string::npos) << w[0];
+}
+
 TEST(RotorFileStrict, MissingAirAndInflowAreSaid) {
   // Defaults that change the answer are used with a word, not silently (issue 20).
   const std::string aero = "aero: {chord: {r: [0, 1], m: [0.5, 0.5]}, airfoils: [{r: 0, builtin: linear}]}\n";

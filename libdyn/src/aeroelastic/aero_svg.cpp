@@ -309,7 +309,8 @@ void write_flight_svgs(const FlightResult& f, const std::filesystem::path& dir) 
       }
     }
     svg.text(90, 40,
-             fmt::format("Hub loads in the fixed frame, all blades: harmonics 1..{} (N/rev shaded; others cancel)", nh - 1),
+             fmt::format("Hub loads in the fixed frame, all blades: harmonics 1..{} (N/rev shaded; {})", nh - 1,
+                         f.tracking_tip_flap_m.empty() ? "others cancel" : "dissimilar blades: every harmonic"),
              plot::TextStyle{14, "start", "#000", 0.0, true});
     svg.text(90, 520,
              fmt::format("{}/rev: Fx/T {:.4f}, Fy/T {:.4f}, Fz/T {:.4f}, Mx/Q {:.4f}, My/Q {:.4f}, Mz/Q {:.4f}", f.blades,
@@ -317,6 +318,28 @@ void write_flight_svgs(const FlightResult& f, const std::filesystem::path& dir) 
              12);
     svg.text(90, 540, sub, 11, "start", "#333");
     save(svg, dir / "flight_hub_loads.svg");
+  }
+  if (!f.tracking_tip_flap_m.empty()) {
+    // Track: each blade's mean tip flap against the blades' mean (what a tracking check shows) [mm].
+    const std::vector<double>& z = f.tracking_tip_flap_m;
+    double mean = 0.0, dmax = 0.0;
+    for (const double v : z) mean += v / static_cast<double>(z.size());
+    for (const double v : z) dmax = std::max(dmax, std::abs(v - mean) * 1e3);
+    Svg svg(860, 420);
+    Axes a{90, 70, 700, 270, 0.5, static_cast<double>(z.size()) + 0.5, -1.15 * std::max(dmax, 1e-3), 1.15 * std::max(dmax, 1e-3)};
+    svg.axes(a, "blade", "mean tip flap - blades' mean [mm]", 5, false);
+    for (std::size_t k = 0; k < z.size(); ++k) {
+      const double d = (z[k] - mean) * 1e3, x = static_cast<double>(k + 1);
+      svg.rect(a.px(x - 0.25), a.py(std::max(d, 0.0)), a.px(0.5) - a.px(0.0), std::abs(a.py(d) - a.py(0.0)), "none", kColours[0]);
+      svg.text(a.px(x), d >= 0 ? a.py(d) - 5 : a.py(d) + 14, fmt::format("{:+.1f}", d), 11, "middle");
+      svg.text(a.px(x), a.y0 + a.h + 16, fmt::format("{}", k + 1), 11, "middle");
+    }
+    svg.text(90, 40,
+             fmt::format("Blade track (blade_differences): split {:.1f} mm, mean tip flap {:.3f} m",
+                         (*std::max_element(z.begin(), z.end()) - *std::min_element(z.begin(), z.end())) * 1e3, mean),
+             plot::TextStyle{14, "start", "#000", 0.0, true});
+    svg.text(90, 390, sub, 11, "start", "#333");
+    save(svg, dir / "flight_tracking.svg");
   }
   disk(dir / "flight_disk_alpha.svg", "Angle of attack over the rotor disk", "alpha [deg]", f.psi_deg, f.disk.r, f.disk.alpha_deg,
        true, sub, f.clockwise);

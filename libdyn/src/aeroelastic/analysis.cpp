@@ -112,9 +112,6 @@ AeroSetup::AeroSetup(const RotorModel& rotor, const AeroelasticInputs& in, const
   aero = &in.aero;
   validate_differences(rotor, rotor.name);
   if (!rotor.differences.empty()) {
-    if (in.aero.lifting_line.unsteady != aero::UnsteadyModel::QuasiSteady)
-      throw InputError(rotor.name, "blade_differences",
-                       "dissimilar blades are solved with quasi-steady airloads only (aero.unsteady: quasi_steady)");
     if (in.aero.inflow.kind == InflowKind::VortexWake)
       throw InputError(rotor.name, "blade_differences", "dissimilar blades are not coupled to the vortex_wake inflow");
     for (int k = 0; k < rotor.blades; ++k) {
@@ -366,7 +363,7 @@ PeriodicSolution solve_unsteady(UnsteadySections& us, PeriodicProblem& pb, Perio
       next = x + kMixing * f - (dX + kMixing * dF) * gamma;
     }
     x = next;
-    pb.set_coefficient_increments(unflatten(x, static_cast<std::size_t>(nt), ns));
+    pb.set_coefficient_increments(unflatten(x, static_cast<std::size_t>(nt * (pb.dissimilar() ? pb.blades() : 1)), ns));
     s = pb.solve(s, true);
     ++out.iterations;
   }
@@ -389,7 +386,7 @@ Solved solve_condition(const AeroSetup& su, const AeroelasticOptions& opt, const
   out.problem = make_problem(out.lin, su.blades, trim, po);
   // A neighbour's increments (FlightStart) from the first solution on: its mean loads then give the
   // linearisation points at once, where the quasi-steady ones would be corrected only at the end.
-  if (us && us->active() && start && fits(start->increments, out.problem->basis().samples(), us->size()))
+  if (us && us->active() && start && fits(start->increments, out.problem->basis().samples() * su.solved_blades(), us->size()))
     out.problem->set_coefficient_increments(start->increments);
   PeriodicSolution s = out.problem->initial(c0, ct_guess);
   if (warm && warm->sol.E.cols() == s.E.cols() && warm->sol.X.rows() == s.X.rows() && warm->sol.X.cols() == s.X.cols()) {
@@ -693,7 +690,9 @@ FlightResult detail::analyse_flight_then(const RotorModel& rotor, const Aeroelas
   if (us.active()) {
     points = response_points(opt, pb.basis().samples(), K);  // a multiple of the outputs' too
     response = us.periodic(pb, s, points);
-    for (int k = 0; k < K; ++k) output_sources.emplace_back(&response.delta[static_cast<std::size_t>(k * (points / K))]);
+    for (int b = 0; b < response.blades; ++b)
+      for (int k = 0; k < K; ++k)
+        output_sources.emplace_back(&response.delta[static_cast<std::size_t>(b * points + k * (points / K))]);
   }
   // Section loads at r/R 0.1..0.9 on the blade (arc length r R - hub radius), then at the stations asked for.
   const double L = sv.lin[0]->sys.length;
@@ -755,7 +754,8 @@ FlightResult detail::analyse_flight_then(const RotorModel& rotor, const Aeroelas
       double mean_flap = 0.0;
       for (int k = 0; k < K; ++k) {
         const double psi = 2.0 * std::numbers::pi * k / K;
-        const InstantState st = pb.instant_at(s, psi, b);
+        InstantState st = pb.instant_at(s, psi, b);
+        if (!output_sources.empty()) st.coefficients = &output_sources[static_cast<std::size_t>(b * K + k)];
         const BladeAero& ba = pb.blade(b);
         const Vector6d root =
             b == 0

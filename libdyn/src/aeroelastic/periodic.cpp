@@ -168,15 +168,13 @@ InstantState PeriodicProblem::instant(const PeriodicSolution& s, int j, int b) c
   st.deta = E * basis_.S1().row(j).transpose();
   st.x = s.X * xbasis_.S().row(j).transpose();
   st.c = blade_controls(s.c, blade(b));
-  if (!sources_.empty() && b == 0) st.coefficients = &sources_[static_cast<std::size_t>(j)];
+  if (!sources_.empty()) st.coefficients = &sources_[static_cast<std::size_t>((dissimilar() ? b : 0) * basis_.samples() + j)];
   return st;
 }
 
 void PeriodicProblem::set_coefficient_increments(std::vector<std::vector<AirfoilCoefficients>> deltas) {
-  if (!deltas.empty() && dissimilar())
-    throw InputError("", "unsteady increments", "dissimilar blades are solved with quasi-steady airloads only");
-  if (!deltas.empty() && static_cast<int>(deltas.size()) != basis_.samples())
-    throw InputError("", "unsteady increments", "one set per azimuth of the harmonic balance is needed");
+  if (!deltas.empty() && static_cast<int>(deltas.size()) != basis_.samples() * solved())
+    throw InputError("", "unsteady increments", "one set per azimuth of the harmonic balance (and solved blade) is needed");
   deltas_ = std::move(deltas);
   sources_.clear();
   for (const auto& d : deltas_) sources_.emplace_back(&d);

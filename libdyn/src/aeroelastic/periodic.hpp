@@ -118,8 +118,9 @@ class PeriodicProblem {
   /// The same at any azimuth psi of blade 0.
   InstantState instant_at(const PeriodicSolution& s, double psi, int b = 0) const;
 
-  /// Unsteady increments of the section coefficients, frozen: deltas[j][i] at grid point j and station
-  /// i (unsteady_sections.hpp); the evaluation adds them to the static coefficients (empty: none).
+  /// Unsteady increments of the section coefficients, frozen: deltas[b nt + j][i] at grid point j and
+  /// station i of solved blade b (unsteady_sections.hpp); the evaluation adds them to the static
+  /// coefficients (empty: none).
   void set_coefficient_increments(std::vector<std::vector<AirfoilCoefficients>> deltas);
   const std::vector<std::vector<AirfoilCoefficients>>& coefficient_increments() const { return deltas_; }
 
@@ -157,7 +158,7 @@ class PeriodicProblem {
   std::vector<int> offset_;                  // where each solved blade's unknowns start (harmonic-major blocks)
   int ns_ = 0, nx_ = 0;                      // structure unknowns of all solved blades; inflow states
   std::vector<Eigen::VectorXd> mode_scale_;  // per solved blade: scaled size of each mode (tip displacement / R, rotation)
-  std::vector<std::vector<AirfoilCoefficients>> deltas_;  // [grid point][station]; empty: quasi-steady
+  std::vector<std::vector<AirfoilCoefficients>> deltas_;  // [blade, grid point][station]; empty: quasi-steady
   std::vector<IncrementSource> sources_;                  // one per grid point, over deltas_
   mutable JacobianLU lu_;                                 // the last factorised Jacobian
   mutable bool have_lu_ = false;

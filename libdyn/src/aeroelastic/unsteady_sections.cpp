@@ -59,52 +59,60 @@ UnsteadySections::Periodic UnsteadySections::periodic(const PeriodicProblem& pb,
   const double repeat = std::max(tolerance, kRepeatTolerance);
   Periodic out;
   out.points = points;
-  const std::size_t ns = airfoils_.size();
-  out.flow.resize(static_cast<std::size_t>(points));
-  for (int j = 0; j < points; ++j)
-    out.flow[static_cast<std::size_t>(j)] = station_flows(pb.blade(), pb.instant_at(s, 2.0 * std::numbers::pi * j / points));
-  out.coef.assign(static_cast<std::size_t>(points), std::vector<aero::UnsteadyCoefficients>(ns));
-  out.delta.assign(static_cast<std::size_t>(points), std::vector<AirfoilCoefficients>(ns));
+  out.blades = pb.dissimilar() ? pb.blades() : 1;
+  const std::size_t ns = airfoils_.size(), P = static_cast<std::size_t>(points);
+  const std::size_t total = P * static_cast<std::size_t>(out.blades);
+  out.flow.resize(total);
+  for (int b = 0; b < out.blades; ++b)
+    for (int j = 0; j < points; ++j)
+      out.flow[b * P + static_cast<std::size_t>(j)] =
+          station_flows(pb.blade(b), pb.instant_at(s, 2.0 * std::numbers::pi * j / points, b));
+  out.coef.assign(total, std::vector<aero::UnsteadyCoefficients>(ns));
+  out.delta.assign(total, std::vector<AirfoilCoefficients>(ns));
   const double dpsi = 2.0 * std::numbers::pi / points, dt = dpsi / omega_;
-  if (warm_.size() != ns) warm_.clear();
+  const std::size_t states = ns * static_cast<std::size_t>(out.blades);
+  if (warm_.size() != states) warm_.clear();
   const AirfoilDistribution& foils = *pb.blade().env.airfoils;
   const std::vector<AeroStation>& stations = *pb.blade().stations;
-  for (std::size_t i = 0; i < ns; ++i) {
-    const aero::UnsteadyAirfoil& a = airfoils_[i];
-    double vmax = 0.0;
-    for (int j = 0; j < points; ++j) vmax = std::max(vmax, out.flow[static_cast<std::size_t>(j)][i].speed);
-    const int n = substeps(i, vmax, dpsi);
-    aero::UnsteadyState st = warm_.empty() ? a.initial(section_input(out.flow[0][i])) : warm_[i];
-    if (!warm_.empty()) st.input = section_input(out.flow[0][i]);  // the start of this motion
-    int cycles = 0;
-    bool settled = false;
-    while (!settled && cycles < kMaxCycles) {
-      const aero::UnsteadyCoefficients start = a.evaluate(st);
-      for (int j = 1; j <= points; ++j) {
-        const std::size_t jj = static_cast<std::size_t>(j % points);
-        out.coef[jj][i] = advance(a, st, section_input(out.flow[jj][i]), dt, n);
+  for (std::size_t b = 0; b < static_cast<std::size_t>(out.blades); ++b)
+    for (std::size_t i = 0; i < ns; ++i) {
+      const aero::UnsteadyAirfoil& a = airfoils_[i];
+      const auto flow = [&](int j) -> const aero::SectionFlow& { return out.flow[b * P + static_cast<std::size_t>(j)][i]; };
+      double vmax = 0.0;
+      for (int j = 0; j < points; ++j) vmax = std::max(vmax, flow(j).speed);
+      const int n = substeps(i, vmax, dpsi);
+      aero::UnsteadyState st = warm_.empty() ? a.initial(section_input(flow(0))) : warm_[b * ns + i];
+      if (!warm_.empty()) st.input = section_input(flow(0));  // the start of this motion
+      int cycles = 0;
+      bool settled = false;
+      while (!settled && cycles < kMaxCycles) {
+        const aero::UnsteadyCoefficients start = a.evaluate(st);
+        for (int j = 1; j <= points; ++j) {
+          const int jj = j % points;
+          out.coef[b * P + static_cast<std::size_t>(jj)][i] = advance(a, st, section_input(flow(jj)), dt, n);
+        }
+        ++cycles;
+        settled = difference(a.evaluate(st), start) <= repeat;
       }
-      ++cycles;
-      settled = difference(a.evaluate(st), start) <= repeat;
+      out.cycles = std::max(out.cycles, cycles);
+      out.converged = out.converged && settled;
+      if (warm_.empty()) warm_.assign(states, st);
+      warm_[b * ns + i] = st;
+      for (int j = 0; j < points; ++j) {
+        const aero::SectionFlow& f = flow(j);
+        const AirfoilCoefficients q = aero::coefficients(foils, stations[i].r, f.alpha, f.mach);
+        const aero::UnsteadyCoefficients& u = out.coef[b * P + static_cast<std::size_t>(j)][i];
+        const double w = unsteady_weight(f.mach);
+        out.delta[b * P + static_cast<std::size_t>(j)][i] = {w * (u.cl - q.cl), w * (u.cd - q.cd), w * (u.cm - q.cm)};
+      }
     }
-    out.cycles = std::max(out.cycles, cycles);
-    out.converged = out.converged && settled;
-    if (warm_.empty()) warm_.assign(ns, st);
-    warm_[i] = st;
-    for (int j = 0; j < points; ++j) {
-      const aero::SectionFlow& f = out.flow[static_cast<std::size_t>(j)][i];
-      const AirfoilCoefficients q = aero::coefficients(foils, stations[i].r, f.alpha, f.mach);
-      const aero::UnsteadyCoefficients& u = out.coef[static_cast<std::size_t>(j)][i];
-      const double w = unsteady_weight(f.mach);
-      out.delta[static_cast<std::size_t>(j)][i] = {w * (u.cl - q.cl), w * (u.cd - q.cd), w * (u.cm - q.cm)};
-    }
-  }
   return out;
 }
 
 std::vector<std::vector<AirfoilCoefficients>> UnsteadySections::increments(const Periodic& p, int every) {
   std::vector<std::vector<AirfoilCoefficients>> out;
-  for (int j = 0; j < p.points; j += every) out.push_back(p.delta[static_cast<std::size_t>(j)]);
+  for (int b = 0; b < p.blades; ++b)
+    for (int j = 0; j < p.points; j += every) out.push_back(p.delta[static_cast<std::size_t>(b * p.points + j)]);
   return out;
 }
 

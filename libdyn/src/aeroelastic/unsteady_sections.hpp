@@ -48,32 +48,36 @@ class UnsteadySections {
 
   struct Periodic {
     int points = 0;                                             // uniform azimuths over the revolution
-    std::vector<std::vector<aero::UnsteadyCoefficients>> coef;  // [azimuth][station]
-    std::vector<std::vector<AirfoilCoefficients>> delta;        // [azimuth][station]: unsteady - static
-    std::vector<std::vector<aero::SectionFlow>> flow;           // [azimuth][station]
+    int blades = 1;                                             // solved blades (dissimilar: all), blade-major below
+    std::vector<std::vector<aero::UnsteadyCoefficients>> coef;  // [blade, azimuth][station]
+    std::vector<std::vector<AirfoilCoefficients>> delta;        // [blade, azimuth][station]: unsteady - static
+    std::vector<std::vector<aero::SectionFlow>> flow;           // [blade, azimuth][station]
     int cycles = 0;                                             // largest number of revolutions a station marched
     bool converged = true;                                      // every station's state repeated within the tolerance
   };
-  /// The periodic response of every station to the motion of solution s of pb, at `points` uniform
-  /// azimuths of blade 0 (a multiple of the problem's grid when the increments feed it back). A
+  /// The periodic response of every station to the motion of solution s of pb (of every blade's when
+  /// they are dissimilar), at `points` uniform azimuths of blade 0 (a multiple of the problem's grid
+  /// when the increments feed it back). A
   /// station's response has settled when its coefficients at psi = 0 repeat after a revolution to
   /// `tolerance` [-] (no finer than kRepeatTolerance).
   Periodic periodic(const PeriodicProblem& pb, const PeriodicSolution& s, int points, double tolerance = 0.0);
 
-  /// Every station's state at psi = 0 after the last periodic response (empty before the first), and
-  /// a start for the next one (a neighbouring flight's; ignored unless one per station).
+  /// Every station's state (of every solved blade, blade-major) at psi = 0 after the last periodic
+  /// response (empty before the first), and a start for the next one (a neighbouring flight's; one
+  /// that does not fit is dropped at the next response).
   const std::vector<aero::UnsteadyState>& warm_states() const { return warm_; }
   void set_warm_states(const std::vector<aero::UnsteadyState>& states) {
-    if (states.size() == airfoils_.size()) warm_ = states;
+    if (!airfoils_.empty() && states.size() % airfoils_.size() == 0) warm_ = states;
   }
 
-  /// The increments at every `every`-th azimuth of a periodic response (the problem's grid).
+  /// The increments at every `every`-th azimuth of a periodic response (the problem's grid), blade by
+  /// blade.
   static std::vector<std::vector<AirfoilCoefficients>> increments(const Periodic& p, int every);
 
  private:
   std::vector<aero::UnsteadyAirfoil> airfoils_;
   std::vector<double> chord_;              // [m]
-  std::vector<aero::UnsteadyState> warm_;  // per station: the periodic state at psi = 0 of the last call
+  std::vector<aero::UnsteadyState> warm_;  // per blade and station: the periodic state at psi = 0 of the last call
   aero::UnsteadyModel model_ = aero::UnsteadyModel::QuasiSteady;
   double omega_ = 0.0;  // [rad/s]
 };
