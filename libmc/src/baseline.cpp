@@ -199,7 +199,7 @@ Baseline load_baseline(const Study& study, int jobs) {
       if (!used)
         b.warnings.push_back(
             fmt::format("{}: {}: material '{}' is used by no station: its draws change nothing", study.source, p.item, p.name));
-    } else {
+    } else if (p.target == TargetKind::Layer) {
       bool found = false;
       for (const auto& s : b.stations)
         found = found || std::find(s.layer_names.begin(), s.layer_names.end(), p.name) != s.layer_names.end();

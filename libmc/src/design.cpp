@@ -70,6 +70,18 @@ Design make_design(const Study& study, const Baseline& b) {
       }
       d.dims.push_back(std::move(dim));
     };
+    if (p.target == TargetKind::BladeProperty) {
+      const double nominal = p.property == Property::PitchOffset ? 0.0 : 1.0;
+      if (!p.per_blade) {
+        add(-1, prop, nominal);
+      } else {
+        for (int k = 0; k < b.rotor.blades; ++k) {
+          add(-1, fmt::format("blade{}/{}", k + 1, prop), nominal);
+          d.dims.back().blade = k;
+        }
+      }
+      continue;
+    }
     std::vector<int> stations;  // stations the parameter acts on
     for (std::size_t k = 0; k < b.stations.size(); ++k) {
       const BaselineStation& s = b.stations[k];
@@ -106,6 +118,8 @@ Design make_design(const Study& study, const Baseline& b) {
   for (int i = 0; i < d.samples(); ++i) {
     try {
       (void)station_inputs(study, b, d, i);
+      dyn::RotorModel r = b.rotor;
+      apply_blade_properties(study, d, i, r);
     } catch (const InputError& e) {
       throw InputError(study.source, fmt::format("sample {}", i), e.what());
     }
@@ -127,6 +141,7 @@ std::vector<StationInputs> station_inputs(const Study& study, const Baseline& b,
       if (dim.station >= 0 && dim.station != static_cast<int>(k)) continue;
       const Parameter& p = study.parameters[dim.parameter];
       const double v = d.values(sample, static_cast<Eigen::Index>(j));
+      if (p.target == TargetKind::BladeProperty) continue;  // the whole blade: apply_blade_properties
       if (p.target == TargetKind::Material) {
         const int mi = b.material_index(p.name);
         if (!s.material_used[mi]) continue;
@@ -156,6 +171,46 @@ std::vector<StationInputs> station_inputs(const Study& study, const Baseline& b,
     }
   }
   return out;
+}
+
+void apply_blade_properties(const Study& study, const Design& d, int sample, dyn::RotorModel& rotor) {
+  std::vector<dyn::BladeDifference> per(static_cast<std::size_t>(rotor.blades));
+  for (int k = 0; k < rotor.blades; ++k) per[static_cast<std::size_t>(k)].blade = k + 1;
+  bool dissimilar = false;
+  double mass = 1.0, stiffness = 1.0, pitch = 0.0;  // draws for every blade
+  for (std::size_t j = 0; j < d.dims.size(); ++j) {
+    const Dimension& dim = d.dims[j];
+    const Parameter& p = study.parameters[static_cast<std::size_t>(dim.parameter)];
+    if (p.target != TargetKind::BladeProperty) continue;
+    const double v = d.values(sample, static_cast<Eigen::Index>(j));
+    if (dim.blade < 0) {
+      if (p.property == Property::MassScale)
+        mass *= v;
+      else if (p.property == Property::StiffnessScale)
+        stiffness *= v;
+      else
+        pitch += v;
+      continue;
+    }
+    dyn::BladeDifference& bd = per[static_cast<std::size_t>(dim.blade)];
+    if (p.property == Property::MassScale) bd.mass_scale *= v;
+    if (p.property == Property::StiffnessScale) bd.stiffness_scale *= v;
+    if (p.property == Property::PitchOffset) bd.pitch_offset_deg += v;
+    dissimilar = true;
+  }
+  if (mass != 1.0 || stiffness != 1.0) {
+    dyn::RotorModel scaled = rotor;
+    scaled.differences = {{1, mass, stiffness, 0.0}};
+    rotor.blade = dyn::blade_of(scaled, 0);  // every blade alike: the blade itself scaled
+  }
+  if (pitch != 0.0) {
+    for (dyn::BladeDifference& bd : per) bd.pitch_offset_deg += pitch;
+    dissimilar = true;
+  }
+  if (dissimilar) {
+    rotor.differences = per;
+    dyn::validate_differences(rotor, study.source);
+  }
 }
 
 }  // namespace cbm::mc

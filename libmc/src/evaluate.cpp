@@ -81,6 +81,7 @@ SampleResult Evaluator::run(int id) {
       st.stiffness = props[k].timoshenko;
       st.mass = props[k].mass;
     }
+    apply_blade_properties(study_, design_, id, rotor);
     const SampleModel model{rotor, props, baseline_};
     for (const auto& stage : stages_) stage->run(model, r.outputs);
     r.ok = true;

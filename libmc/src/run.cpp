@@ -31,8 +31,9 @@ std::string canonical_study_json(const Study& s) {
   J ps = J::array();
   for (const Parameter& p : s.parameters) {
     J e;
-    e[p.target == TargetKind::Material ? "material" : "layer"] = p.name;
+    e[p.target == TargetKind::Material ? "material" : p.target == TargetKind::Layer ? "layer" : "blade_property"] = p.name;
     e["property"] = to_string(p.property);
+    if (p.per_blade) e["per_blade"] = true;
     e["distribution"] = to_string(p.distribution);
     if (p.cov) e["cov"] = *p.cov;
     if (p.sd) e["sd"] = *p.sd;

@@ -55,7 +55,10 @@ class FanplotStage : public Stage {
   }
   StageKind kind() const override { return StageKind::Fanplot; }
   void run(const SampleModel& m, Outputs& out) const override {
-    const dyn::FanPlot fp = dyn::compute_fanplot(m.rotor, options_);
+    // Dissimilar blades (per-blade draws): the fan plot of blade 1, as the flight's series are.
+    dyn::RotorModel first = m.rotor;
+    if (!first.differences.empty()) first.blade = dyn::blade_of(first, 0), first.differences.clear();
+    const dyn::FanPlot fp = dyn::compute_fanplot(first, options_);
     std::size_t nom = 0;
     for (std::size_t k = 1; k < fp.speeds_rpm.size(); ++k)
       if (std::abs(fp.speeds_rpm[k] - fp.nominal_rpm) < std::abs(fp.speeds_rpm[nom] - fp.nominal_rpm)) nom = k;
@@ -118,7 +121,9 @@ class HoverStage : public Stage {
 };
 
 /// The rotor file's flight condition, trimmed. Outputs `flight/...`, the N/rev hub loads as
-/// `flight/4P/Fz/T` (N = blades). A trim that does not converge fails the sample.
+/// `flight/4P/Fz/T` (N = blades); with dissimilar blades (per-blade draws) also the 1/rev ones
+/// (`flight/1P/Fx/T`, ...) and the track split `flight/track_split_m`. A trim that does not converge
+/// fails the sample.
 ///
 /// Every sample starts from the baseline's trimmed flight (dyn::FlightStart: controls and, with
 /// unsteady airfoils, the delta-airloads increments and section states): a sample is a small
@@ -169,6 +174,14 @@ class FlightStage : public Stage {
     const std::string np = fmt::format("flight/{}P/", f.blades);
     static const char* names[6] = {"Fx/T", "Fy/T", "Fz/T", "Mx/Q", "My/Q", "Mz/Q"};
     for (int c = 0; c < 6; ++c) out.emplace_back(np + names[c], f.vibratory[static_cast<std::size_t>(c)]);
+    if (!f.tracking_tip_flap_m.empty()) {
+      // Dissimilar blades (per-blade draws): the 1/rev hub loads they create and the track split.
+      const double T = std::abs(f.hub_fixed.c[2].cos.at(0)), Q = std::abs(f.hub_fixed.c[5].cos.at(0));
+      for (std::size_t c = 0; c < 6; ++c)
+        out.emplace_back(std::string("flight/1P/") + names[c], f.hub_fixed.c[c].amplitude(1) / (c < 3 ? T : Q));
+      const auto [tlo, thi] = std::minmax_element(f.tracking_tip_flap_m.begin(), f.tracking_tip_flap_m.end());
+      out.emplace_back("flight/track_split_m", *thi - *tlo);
+    }
   }
 
  private:

@@ -22,7 +22,8 @@ namespace fs = std::filesystem;
 KeySchema study_schema() {
   KeySchema k;
   k.add("", {"rotor", "samples", "sampling", "seed", "stages", "parameters"});
-  k.add("parameters[]", {"material", "layer", "property", "distribution", "cov", "sd", "sd_deg", "min", "max", "per_station"});
+  k.add("parameters[]", {"material", "layer", "blade_property", "property", "distribution", "cov", "sd", "sd_deg", "min", "max",
+                         "per_station", "per_blade"});
   return k;
 }
 
@@ -55,7 +56,24 @@ constexpr PropertyName kProperties[] = {{"E", Property::E},
                                         {"nu_23", Property::nu_23},
                                         {"rho", Property::rho},
                                         {"orientation", Property::Orientation},
-                                        {"thickness", Property::Thickness}};
+                                        {"thickness", Property::Thickness},
+                                        {"mass_scale", Property::MassScale},
+                                        {"stiffness_scale", Property::StiffnessScale},
+                                        {"pitch_offset_deg", Property::PitchOffset}};
+
+bool is_blade_property(Property p) {
+  return p == Property::MassScale || p == Property::StiffnessScale || p == Property::PitchOffset;
+}
+
+/// A flag of a parameter: true or false.
+bool flag(const StrictYaml& ctx, const YAML::Node& n, const std::string& path) {
+  try {
+    return n.as<bool>();
+  } catch (const YAML::Exception&) {
+    ctx.fail(path, "expected true or false");
+  }
+  return false;
+}
 
 // The size of the scatter: an angle's standard deviation (sd_deg or sd, or that of a uniform
 // min..max: (max - min) / sqrt(12)) and a relative standard deviation against the limits above.
@@ -92,15 +110,28 @@ void check_spread(const StrictYaml& ctx, const YAML::Node& n, const Parameter& p
 Parameter parse_parameter(const StrictYaml& ctx, const YAML::Node& n, const std::string& path) {
   if (!n.IsMap()) ctx.fail(path, "a parameter is a mapping {material or layer, property, distribution, ...}");
   Parameter p;
-  if (n["material"] && n["layer"]) ctx.fail(path, "give either material or layer, not both");
-  if (!n["material"] && !n["layer"]) ctx.fail(path, "missing 'material' or 'layer'");
-  p.target = n["material"] ? TargetKind::Material : TargetKind::Layer;
-  p.name = ctx.text(n[p.target == TargetKind::Material ? "material" : "layer"],
-                    path + (p.target == TargetKind::Material ? ".material" : ".layer"));
-  if (!n["property"]) ctx.fail(path, "missing 'property'");
-  const std::string prop = ctx.text(n["property"], path + ".property");
+  const int targets = (n["material"] ? 1 : 0) + (n["layer"] ? 1 : 0) + (n["blade_property"] ? 1 : 0);
+  if (targets > 1) ctx.fail(path, "give one of material, layer or blade_property");
+  if (targets == 0) ctx.fail(path, "missing 'material', 'layer' or 'blade_property'");
+  std::string prop;
+  if (n["blade_property"]) {
+    p.target = TargetKind::BladeProperty;
+    if (n["property"]) ctx.fail(path + ".property", "a blade_property names its property itself");
+    prop = p.name = ctx.text(n["blade_property"], path + ".blade_property");
+    const auto bp = std::find_if(std::begin(kProperties), std::end(kProperties), [&](const auto& q) { return prop == q.key; });
+    if (bp == std::end(kProperties) || !is_blade_property(bp->p))
+      ctx.fail(path + ".blade_property",
+               fmt::format("unknown blade property '{}' (mass_scale, stiffness_scale, pitch_offset_deg)", prop));
+    p.property = bp->p;
+  } else {
+    p.target = n["material"] ? TargetKind::Material : TargetKind::Layer;
+    p.name = ctx.text(n[p.target == TargetKind::Material ? "material" : "layer"],
+                      path + (p.target == TargetKind::Material ? ".material" : ".layer"));
+    if (!n["property"]) ctx.fail(path, "missing 'property'");
+    prop = ctx.text(n["property"], path + ".property");
+  }
   const auto it = std::find_if(std::begin(kProperties), std::end(kProperties), [&](const auto& q) { return prop == q.key; });
-  if (it == std::end(kProperties))
+  if (it == std::end(kProperties) || (p.target != TargetKind::BladeProperty && is_blade_property(it->p)))
     ctx.fail(path + ".property", fmt::format("unknown property '{}' (E_1, E_2, E_3, G_12, G_13, G_23, nu_12, nu_13, "
                                              "nu_23, rho, E, nu of a material; orientation, thickness of a layer)",
                                              prop));
@@ -132,13 +163,14 @@ Parameter parse_parameter(const StrictYaml& ctx, const YAML::Node& n, const std:
   }
   if (n["min"]) p.min = ctx.number(n["min"], p.item + ".min");
   if (n["max"]) p.max = ctx.number(n["max"], p.item + ".max");
-  if (n["per_station"]) {
-    try {
-      p.per_station = n["per_station"].as<bool>();
-    } catch (const YAML::Exception&) {
-      ctx.fail(p.item + ".per_station", "expected true or false");
-    }
-  }
+  if (n["per_station"]) p.per_station = flag(ctx, n["per_station"], p.item + ".per_station");
+  if (n["per_blade"]) p.per_blade = flag(ctx, n["per_blade"], p.item + ".per_blade");
+  if (p.per_blade && p.target != TargetKind::BladeProperty)
+    ctx.fail(p.item + ".per_blade",
+             "only for a blade_property (a material or layer drawn per blade would need every blade's own sections)");
+  if (p.per_station && p.target == TargetKind::BladeProperty)
+    ctx.fail(p.item + ".per_station", "a blade_property acts on the whole blade (use per_blade for one draw per blade)");
+  if (p.cov && p.property == Property::PitchOffset) ctx.fail(p.item + ".cov", "a pitch offset has no relative scatter: give sd");
   if (p.cov && *p.cov < 0) ctx.fail(p.item + ".cov", fmt::format("must not be negative, got {}", *p.cov));
   if (p.sd && *p.sd < 0) ctx.fail(p.item + (n["sd_deg"] ? ".sd_deg" : ".sd"), fmt::format("must not be negative, got {}", *p.sd));
   if (p.cov && p.property == Property::Orientation) ctx.fail(p.item + ".cov", "an angle has no relative scatter: give sd_deg");
@@ -186,6 +218,7 @@ bool must_be_positive(Property p) {
     case Property::nu_12:
     case Property::nu_13:
     case Property::nu_23:
+    case Property::PitchOffset:
     case Property::Orientation: return false;
     default: return true;
   }

@@ -148,5 +148,29 @@ TEST(Run, HoverAndFlightStages) {
   EXPECT_EQ(slurp(two / "summary.json"), slurp(one / "summary.json"));
 }
 
+TEST(Run, PerBladeDrawsRunTheDissimilarRotor) {
+  // Blades of a sample differ (per_blade): the flight solves every blade, the hub loads get a 1/rev
+  // in-plane force (mass imbalance) and the track a split, which identical blades do not have.
+  use_single_threaded_blas();
+  Study s = parse_study(
+      "rotor: rotor_aero.yaml\nsamples: 3\nsampling: lhs\nseed: 3\nstages: [sections, fanplot, flight]\n"
+      "parameters:\n  - {blade_property: mass_scale, distribution: normal, cov: 0.02, per_blade: true}\n"
+      "  - {blade_property: pitch_offset_deg, distribution: normal, sd: 0.2, per_blade: true}\n",
+      (kData / "blade_study.yaml").string(), kData.string());
+  const fs::path dir = fresh_dir("per_blade");
+  const RunReport r = run(s, dir, 2);
+  EXPECT_EQ(r.summary.failed, 0);
+  for (const char* n : {"flight/1P/Fx/T", "flight/track_split_m", "fanplot/flap1/per_rev@nominal"}) {
+    const OutputStats* o = r.summary.find(n);
+    ASSERT_NE(o, nullptr) << n;
+    if (std::string(n) != "fanplot/flap1/per_rev@nominal") {
+      EXPECT_GT(o->mean, 0.0) << n;
+    }
+  }
+  const OutputStats* ct = r.summary.find("flight/CT");
+  ASSERT_NE(ct, nullptr);
+  EXPECT_NEAR(ct->mean, 0.006, 1e-8);  // still trimmed to its target
+}
+
 }  // namespace
 }  // namespace cbm::mc

@@ -197,6 +197,53 @@ TEST(Study, PerStationDrawsHaveOneDimensionPerStation) {
   EXPECT_EQ(in[0].orientation_offset, in[1].orientation_offset);        // one draw at every station
 }
 
+TEST(Study, PerBladeDrawsMakeTheBladesOfASampleDiffer) {
+  // FORMATS.md section 8: per_blade on a blade_property draws it for every blade (the rotor file's 4).
+  const Study s =
+      parse(study_text("  - {blade_property: mass_scale, distribution: normal, cov: 0.01, per_blade: true}\n"
+                       "  - {blade_property: pitch_offset_deg, distribution: normal, sd: 0.1, per_blade: true}\n"
+                       "  - {blade_property: stiffness_scale, distribution: uniform, min: 0.95, max: 1.05}\n"));
+  const Baseline b = load_baseline(s, 1);
+  ASSERT_EQ(b.rotor.blades, 4);
+  const Design d = make_design(s, b);
+  ASSERT_EQ(d.dims.size(), 9u);
+  EXPECT_EQ(d.dims[0].name, "blade1/mass_scale");
+  EXPECT_EQ(d.dims[3].name, "blade4/mass_scale");
+  EXPECT_EQ(d.dims[4].name, "blade1/pitch_offset_deg");
+  EXPECT_EQ(d.dims[8].name, "stiffness_scale");
+  EXPECT_EQ(d.dims[0].nominal, 1.0);
+  EXPECT_EQ(d.dims[4].nominal, 0.0);
+  dyn::RotorModel r = b.rotor;
+  apply_blade_properties(s, d, 0, r);
+  ASSERT_EQ(r.differences.size(), 4u);
+  for (int k = 0; k < 4; ++k) {
+    const dyn::BladeDifference& bd = r.differences[static_cast<std::size_t>(k)];
+    EXPECT_EQ(bd.blade, k + 1);
+    EXPECT_EQ(bd.mass_scale, d.values(0, k));
+    EXPECT_EQ(bd.pitch_offset_deg, d.values(0, 4 + k));
+    EXPECT_EQ(bd.stiffness_scale, 1.0);  // drawn once for the rotor: the blade itself is scaled
+  }
+  EXPECT_NE(r.differences[0].mass_scale, r.differences[1].mass_scale);
+  const double k0 = b.rotor.blade.stations[0].stiffness(3, 3);
+  EXPECT_DOUBLE_EQ(r.blade.stations[0].stiffness(3, 3), d.values(0, 8) * k0);
+  // The section draws do not see the blade properties.
+  for (const StationInputs& in : station_inputs(s, b, d, 0)) EXPECT_FALSE(in.materials_changed || in.angles_changed);
+  expect_error(
+      [] {
+        (void)parse(
+            study_text("  - {material: ht_carbon, property: E_1, distribution: normal, cov: 0.07, "
+                       "per_blade: true}\n"));
+      },
+      {"s.yaml", "parameters[0]", "per_blade", "only for a blade_property"});
+  expect_error([] { (void)parse(study_text("  - {blade_property: mass_scal, distribution: normal, cov: 0.01}\n")); },
+               {"parameters[0].blade_property", "unknown blade property 'mass_scal'"});
+  expect_error([] { (void)parse(study_text("  - {blade_property: pitch_offset_deg, distribution: normal, cov: 0.01}\n")); },
+               {"pitch_offset_deg", "no relative scatter"});
+  expect_error(
+      [] { (void)parse(study_text("  - {blade_property: mass_scale, property: rho, distribution: normal, cov: 0.01}\n")); },
+      {"parameters[0].property", "names its property itself"});
+}
+
 TEST(Study, CanonicalHashCoversTheStudyNotItsLocation) {
   const std::string p = "  - {material: ht_carbon, property: E_1, distribution: normal, cov: 0.07}\n";
   const Study a = parse(study_text(p)), b = parse("# a comment\n" + study_text(p));

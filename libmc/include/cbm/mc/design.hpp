@@ -24,6 +24,7 @@ namespace cbm::mc {
 struct Dimension {
   int parameter = 0;  // index into Study::parameters
   int station = -1;   // station index of a per-station draw; -1: applies at every station
+  int blade = -1;     // blade (0-based) of a per-blade draw; -1: every blade
   std::string name;   // input name: "ht_carbon/E_1", "box_45/orientation", "r0.40/box_45/orientation"
   Distribution distribution = Distribution::Normal;
   double nominal = 0.0;       // the file's value (layers: at the first station that has the layer)
@@ -49,6 +50,10 @@ struct StationInputs {
   std::vector<double> thickness_factor;    // per layer name of the station [-]
   bool materials_changed = false, angles_changed = false, thickness_changed = false;
 };
+
+/// The sample's blade properties (per-blade draws as blade_differences; draws for every blade
+/// scale the rotor's blade itself) applied to a rotor with the sample's sections.
+void apply_blade_properties(const Study& study, const Design& design, int sample, dyn::RotorModel& rotor);
 
 /// The sample's inputs at every station (InputError naming the material if its drawn constants
 /// are not admissible).

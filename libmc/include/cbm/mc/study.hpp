@@ -9,6 +9,12 @@
 // parameters:
 //   - {material: ht_carbon, property: E_1, distribution: normal, cov: 0.07}
 //   - {layer: box_45, property: orientation, distribution: normal, sd_deg: 5.0}
+//   - {blade_property: mass_scale, distribution: normal, cov: 0.01, per_blade: true}
+//
+// A blade_property (mass_scale, stiffness_scale, pitch_offset_deg: FORMATS.md section 7's
+// blade_differences) with per_blade: true is drawn for every blade of a sample, so the blades of a
+// sample differ; without it one draw applies to every blade. Materials and layers are drawn for the
+// whole rotor (per_blade on them would need every blade's own sections: refused).
 //
 // Extensions beyond FORMATS.md (same keys style): `sd` (absolute standard deviation in the unit of
 // the property), `min`/`max` for a uniform distribution (a uniform given `cov`, `sd` or `sd_deg`
@@ -26,10 +32,28 @@ enum class Sampling { Lhs, Random };
 /// Stages in chain order; a sample runs the listed ones (fanplot needs the sections' properties,
 /// which every sample computes).
 enum class StageKind { Sections, Fanplot, Hover, Flight };
-enum class TargetKind { Material, Layer };
+enum class TargetKind { Material, Layer, BladeProperty };
 enum class Distribution { Normal, Uniform };
 /// Material constants (SONATA keys; E and nu of isotropic materials), then layer properties.
-enum class Property { E, nu, E_1, E_2, E_3, G_12, G_13, G_23, nu_12, nu_13, nu_23, rho, Orientation, Thickness };
+enum class Property {
+  E,
+  nu,
+  E_1,
+  E_2,
+  E_3,
+  G_12,
+  G_13,
+  G_23,
+  nu_12,
+  nu_13,
+  nu_23,
+  rho,  // material constants
+  Orientation,
+  Thickness,  // layer properties
+  MassScale,
+  StiffnessScale,
+  PitchOffset  // blade properties (pitch offset [deg])
+};
 
 const char* to_string(Sampling s);
 const char* to_string(StageKind s);
@@ -40,13 +64,14 @@ bool must_be_positive(Property p);
 
 struct Parameter {
   TargetKind target = TargetKind::Material;
-  std::string name;  // material or layer name
+  std::string name;  // material or layer name; the property's key for a blade property
   Property property = Property::E_1;
   Distribution distribution = Distribution::Normal;
   std::optional<double> cov;       // relative standard deviation [-]
   std::optional<double> sd;        // absolute standard deviation [property unit; deg for orientation]
   std::optional<double> min, max;  // uniform bounds [property unit]
   bool per_station = false;        // one draw per station instead of one per sample
+  bool per_blade = false;          // blade properties: one draw per blade instead of one per sample
   std::string item;                // "parameters[2] (ht_carbon E_1)", for messages
 };
 
