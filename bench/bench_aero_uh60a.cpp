@@ -4,7 +4,8 @@
 // two linearisation updates; target 1 s) and (2) its 13-point hover collective sweep (target 1 s); and
 // (3) the whole `cbm flight` process, sections included (target 5 s); (4) the flight with the file's
 // unsteady model off (quasi-steady) for comparison (issue 17: Leishman-Beddoes flight target 1 s) and
-// (5) its manoeuvre block (target 10 s). Wall-clock times, best of 3 (the machine is shared), with
+// (5) its manoeuvre block (target 10 s); (6) the flight with four different blades (blade_differences,
+// target 4x the identical blades'). Wall-clock times, best of 3 (the machine is shared), with
 // problem sizes. Usage: bench_aero_uh60a [ROTOR.yaml].
 #include <algorithm>
 #include <chrono>
@@ -72,6 +73,24 @@ int main(int argc, char** argv) {
                     rf.manoeuvre->duration_s, m.steps, m.lead_in_revolutions, rotor.blades, m.trim.modes.size(), t);
       best_man = std::min(best_man, t);
     }
+  }
+  // Four different blades (issue 19: at most 4x the identical-blade time): the file's blade with
+  // scales and pitch offsets on every blade, quasi-steady and with the file's model.
+  double best_dis_qs = 1e30, best_dis = 1e30;
+  {
+    cbm::dyn::RotorModel dis = rotor;
+    dis.differences = {{1, 1.02, 0.97, 0.0}, {2, 1.0, 1.0, 0.2}, {3, 0.99, 1.03, -0.1}, {4, 1.01, 1.0, 0.0}};
+    for (int rep = 0; rep < 2; ++rep) {
+      auto a = clock::now();
+      (void)cbm::dyn::analyse_flight(dis, qs, *rf.flight);
+      best_dis_qs = std::min(best_dis_qs, secs(a, clock::now()));
+      a = clock::now();
+      (void)cbm::dyn::analyse_flight(dis, *rf.aeroelastic, *rf.flight);
+      best_dis = std::min(best_dis, secs(a, clock::now()));
+    }
+    std::printf("four different blades: trimmed flight quasi-steady %.3f s (%.1fx the identical blades'), %s %.3f s (%.1fx)\n",
+                best_dis_qs, best_dis_qs / best_qs, cbm::aero::to_string(rf.aeroelastic->aero.lifting_line.unsteady).c_str(),
+                best_dis, best_dis / best_flight);
   }
   // The whole command, as a user runs it.
   double best_cmd = 1e30;
