@@ -205,6 +205,10 @@ void add_flight(CLI::App& app) {
     std::cout << fmt::format("  {}/rev hub loads: Fx/T {:.5f}, Fy/T {:.5f}, Fz/T {:.5f}, Mx/Q {:.5f}, My/Q {:.5f}, Mz/Q {:.5f}\n",
                              f.blades, f.vibratory[0], f.vibratory[1], f.vibratory[2], f.vibratory[3], f.vibratory[4],
                              f.vibratory[5]);
+    if (!f.pitch_link_moment_Nm.empty()) {
+      const auto [plo, phi] = std::minmax_element(f.pitch_link_moment_Nm.begin(), f.pitch_link_moment_Nm.end());
+      std::cout << fmt::format("  pitch link (blade 1): moment {:.5g} .. {:.5g} N m (nose up on the blade)\n", *plo, *phi);
+    }
     if (!f.tracking_tip_flap_m.empty()) {
       const auto [lo, hi] = std::minmax_element(f.tracking_tip_flap_m.begin(), f.tracking_tip_flap_m.end());
       std::cout << fmt::format("  track (blade_differences): mean tip flap {:.4f} m per blade, split {:.4f} m\n",

@@ -66,6 +66,7 @@ json flight_units() {
             {"hub_loads", "Fx, Fy, Fz: N; Mx, My, Mz: N m (harmonic coefficients)"},
             {"hub_loads_rotating", "Fx, Fy, Fz: N; Mx, My, Mz: N m (harmonic coefficients)"},
             {"vibratory", "- (N/rev amplitude over steady thrust T or torque Q)"},
+            {"pitch_link.moment_Nm", "N m (the pitch link's moment on blade 1 about the pitch axis, nose up)"},
             {"tracking", "m (mean tip flap of each blade, then their mean; split: max - min)"},
             {"airloads.r", "r/R"},
             {"m2cn", "- (Mach^2 times the section coefficient)"},

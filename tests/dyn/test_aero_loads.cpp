@@ -217,6 +217,45 @@ TEST(SectionLoads, AtTheRootTheyAreTheRootLoadsAndAtTheTipZero) {
   }
 }
 
+TEST(SectionLoads, PitchLinkCarriesThePropellerMoment) {
+  // In vacuo at a collective theta0 on a soft pitch link kp, a rigid blade with chordwise and
+  // flapwise rotary inertia i33, i22 [kg m] turns nose down to the pitch th where the link holds the
+  // propeller moment (rigid-body mechanics, as SteadyState.PropellerMomentFlattensAPitchedBladeOnItsPitchLink):
+  //   kp (theta0 - th) = Omega^2 (i33 - i22) L sin th cos th,
+  // and the link's moment on the blade is that, nose up, at every azimuth.
+  AeroRotor r = test::offset_rotor(8.0, 0.0, 0.05, InflowKind::Uniform, 3);
+  r.in.aero.air.density = 1e-12;  // [kg/m^3]
+  const double R = r.blade.radius, L = R - r.blade.hub_radius;
+  const double Omega = r.nominal_rpm * 2.0 * std::numbers::pi / 60.0, theta0 = 15.0 * std::numbers::pi / 180.0;
+  test::Uniform u;
+  u.m = 10.0;
+  u.i33 = 0.4;
+  u.i22 = 0.02;
+  for (auto& st : r.blade.stations) st.mass = test::mass(u);
+  const double kp = 0.5 * (u.i33 - u.i22) * L * Omega * Omega;  // [N m/rad]: soft, a large deflection
+  r.blade.root.pitch_link_stiffness = kp;
+  FlightSpec f;
+  f.mu = 0.0;
+  f.trim.type = TrimType::None;
+  f.trim.theta0_deg = 15.0;
+  f.trim.controls_given = true;
+  AeroelasticOptions o;
+  o.elements = 8;
+  o.output_points = 12;
+  const FlightResult res = analyse_flight(r, f, o);
+  ASSERT_TRUE(res.converged);
+  double th = theta0;
+  for (int i = 0; i < 50; ++i) {
+    const double w2 = Omega * Omega, g = kp * (theta0 - th) - w2 * (u.i33 - u.i22) * L * std::sin(th) * std::cos(th);
+    th -= g / (-kp - w2 * (u.i33 - u.i22) * L * std::cos(2 * th));
+  }
+  const double expected = kp * (theta0 - th);  // [N m], nose up on the blade
+  std::printf("pitch link: %.6g N m at psi 0 (closed form %.6g), blade pitch %.3f deg of 15\n", res.pitch_link_moment_Nm[0],
+              expected, th * 180.0 / std::numbers::pi);
+  ASSERT_EQ(res.pitch_link_moment_Nm.size(), res.psi_deg.size());
+  for (const double m : res.pitch_link_moment_Nm) EXPECT_NEAR(m, expected, 1e-4 * expected);
+}
+
 TEST(SectionLoads, ContinuousAcrossElementBoundaries) {
   // Each side of an element boundary the section comes from a different element's shape functions
   // (its end node, the next one's start node); the loads must agree, and with the cut there.

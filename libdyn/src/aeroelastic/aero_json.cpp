@@ -133,6 +133,7 @@ std::string flight_json(const FlightResult& f, int indent) {
                                   {"lag_shear_N", F2},
                                   {"flap_shear_N", F3}});
   }
+  j["pitch_link"] = {{"psi_deg", f.psi_deg}, {"moment_Nm", f.pitch_link_moment_Nm}};
   j["hub_loads"] = loads_json(f.hub_fixed, "fixed");
   j["hub_loads_rotating"] = loads_json(f.hub_rotating, nullptr);
   json vib;

@@ -499,6 +499,14 @@ std::array<double, 3> tip_elastic(const Linearised& l, const InstantState& st) {
   return {d.z(), -d.y(), twist};
 }
 
+/// Arc length of the pitch bearing (the blade end of the pitch-link spring) along the beam [m].
+double bearing_arc_length(const Linearised& l) {
+  const DofSpring& link = l.sys.springs[static_cast<std::size_t>(l.modal.pitch_spring)];
+  for (const BeamNode& n : l.sys.nodes)
+    if (link.b >= 0 && n.dof[3] == link.b) return n.s;
+  return 0.0;
+}
+
 }  // namespace
 
 HoverResult analyse_hover(const RotorModel& rotor, const AeroelasticInputs& in, const HoverSpec& spec,
@@ -708,6 +716,11 @@ FlightResult detail::analyse_flight_then(const RotorModel& rotor, const Aeroelas
     s_out.push_back(st * L);
     out.station_loads.push_back({(su.blade.hub_radius + st * L) / su.blade.radius, {}});
   }
+  // The pitch link's moment: the torsion that force summation puts through the section at the
+  // bearing (the spring's own deflection is a rotation-vector component, which the bending at the
+  // root mixes into at second order).
+  const std::size_t at_bearing = s_out.size();
+  s_out.push_back(bearing_arc_length(*sv.lin[0]));
   for (const AeroStation& a : sv.lin[0]->stations) out.disk.r.push_back(a.r);
   std::array<std::vector<double>, 6> rot;
   for (int k = 0; k < K; ++k) {
@@ -740,6 +753,7 @@ FlightResult detail::analyse_flight_then(const RotorModel& rotor, const Aeroelas
     if (us.active()) out.disk.separation.push_back(sep);
     const BladeLoads bl = blade_loads(sv.lin[0]->aero, st, second_derivative(pb, s, psi), sl, s_out);
     out.root_loads.push_back(bl.root);
+    out.pitch_link_moment_Nm.push_back(-bl.at[at_bearing](3));  // what the link exerts on the blade
     for (int c6 = 0; c6 < 6; ++c6) rot[static_cast<std::size_t>(c6)].push_back(bl.root(c6));
     for (std::size_t i = 0; i < out.section_loads.size(); ++i) out.section_loads[i].loads.push_back(bl.at[i]);
     for (std::size_t i = 0; i < out.station_loads.size(); ++i)

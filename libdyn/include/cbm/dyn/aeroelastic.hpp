@@ -177,9 +177,13 @@ struct FlightResult {
   std::vector<SectionLoadSeries> section_loads;                // at r/R 0.1..0.9 on the blade
   std::vector<SectionLoadSeries> station_loads;                // at options.section_load_stations, in that order
   std::vector<Vector6d> root_loads;                            // one blade on the hub, rotating frame, about the hub centre
-  LoadHarmonics hub_fixed;                                     // all blades, hub frame, harmonics 0..2N
-  LoadHarmonics hub_rotating;                                  // one blade, rotating frame, harmonics 0..2N+1
-  std::array<double, 6> vibratory{};                           // N/rev amplitudes: Fx/T, Fy/T, Fz/T, Mx/Q, My/Q, Mz/Q [-]
+  /// Moment of the pitch link on the blade about the pitch axis, per output azimuth, positive nose up
+  /// [N m]: minus the torsion (M1, force summation) of the section at the pitch bearing, what the blade
+  /// outboard of it puts on the control system.
+  std::vector<double> pitch_link_moment_Nm;
+  LoadHarmonics hub_fixed;            // all blades, hub frame, harmonics 0..2N
+  LoadHarmonics hub_rotating;         // one blade, rotating frame, harmonics 0..2N+1
+  std::array<double, 6> vibratory{};  // N/rev amplitudes: Fx/T, Fy/T, Fz/T, Mx/Q, My/Q, Mz/Q [-]
   /// Dissimilar blades (RotorModel::differences): every blade's mean tip flap over the revolution,
   /// blade 1 first [m] (the track; FORMATS.md `tracking`); empty for identical blades. The series
   /// above (tip response, section loads, root loads, disk) are blade 1's.
