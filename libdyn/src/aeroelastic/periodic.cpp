@@ -54,6 +54,10 @@ int samples_of(const PeriodicOptions& o, int blades, const InflowModel& m, bool 
   return sample_count(o.harmonics, blades);
 }
 
+// Reciprocal condition estimate of a blade's Jacobian block below which the blocks are not
+// eliminated one by one (JacobianLU): far below what the blocks of a rotor have (8e-5 on the UH-60A,
+// 5e-5 to 0.8 on the test rotors), far above round-off.
+constexpr double kBlockConditionFloor = 1e-12;
 constexpr int kMeans = 9;  // Fx, Fy, Fz, Mx, My, Mz (hub frame), beta0, beta1c, beta1s
 // Weighted residual (modal forces as tip displacement over R, inflow and trim equations as they are)
 // at which a small Newton step counts as converged.
@@ -75,6 +79,13 @@ void JacobianLU::compute(const Eigen::MatrixXd& J, const std::vector<int>& start
   for (std::size_t b = 0; b < starts.size(); ++b) {
     const int a = starts[b], e = b + 1 < starts.size() ? starts[b + 1] : border;
     blk_.emplace_back(J.block(a, a, e - a, e - a));
+    if (!(blk_.back().rcond() > kBlockConditionFloor)) {
+      // A blade's block alone is (nearly) singular, a neutral mode that only the border holds (a lag
+      // hinge on the shaft): the whole matrix, pivoted as one.
+      blk_.clear();
+      full_.compute(J);
+      return;
+    }
     Y_.middleRows(a, e - a) = blk_.back().solve(J.block(a, border, e - a, m));
   }
   R_ = J.bottomLeftCorner(m, border);
