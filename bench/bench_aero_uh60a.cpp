@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
   double best_dis_qs = 1e30, best_dis = 1e30;
   {
     cbm::dyn::RotorModel dis = rotor;
-    dis.differences = {{1, 1.02, 0.97, 0.0}, {2, 1.0, 1.0, 0.2}, {3, 0.99, 1.03, -0.1}, {4, 1.01, 1.0, 0.0}};
+    dis.differences = {{1, 1.02, 0.97, 0.0, {}}, {2, 1.0, 1.0, 0.2, {}}, {3, 0.99, 1.03, -0.1, {}}, {4, 1.01, 1.0, 0.0, {}}};
     for (int rep = 0; rep < 2; ++rep) {
       auto a = clock::now();
       (void)cbm::dyn::analyse_flight(dis, qs, *rf.flight);

@@ -47,6 +47,7 @@ BladeDifference difference_of(const RotorModel& rotor, int k) {
 BladeModel blade_of(const RotorModel& rotor, int k) {
   const BladeDifference d = difference_of(rotor, k);
   BladeModel b = rotor.blade;
+  if (!d.stations.empty()) b.stations = d.stations;
   if (d.mass_scale == 1.0 && d.stiffness_scale == 1.0) return b;
   for (Station& s : b.stations) {
     s.mass *= d.mass_scale;

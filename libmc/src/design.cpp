@@ -93,10 +93,17 @@ Design make_design(const Study& study, const Baseline& b) {
     auto nominal_at = [&](int k) {
       return mi >= 0 ? b.materials[mi].value(p.property) : layer_nominal(b.stations[k], p.name, p.property);
     };
-    if (!p.per_station || stations.empty()) {
-      add(-1, p.name + "/" + prop, mi >= 0 ? b.materials[mi].value(p.property) : nominal_at(stations.front()));
-    } else {
-      for (int k : stations) add(k, b.stations[k].label + "/" + p.name + "/" + prop, nominal_at(k));
+    const int blades = p.per_blade ? b.rotor.blades : 1;
+    for (int blade = 0; blade < blades; ++blade) {
+      const std::string who = p.per_blade ? fmt::format("blade{}/", blade + 1) : std::string();
+      const std::size_t first = d.dims.size();
+      if (!p.per_station || stations.empty()) {
+        add(-1, who + p.name + "/" + prop, mi >= 0 ? b.materials[mi].value(p.property) : nominal_at(stations.front()));
+      } else {
+        for (int k : stations) add(k, who + b.stations[k].label + "/" + p.name + "/" + prop, nominal_at(k));
+      }
+      if (p.per_blade)
+        for (std::size_t j = first; j < d.dims.size(); ++j) d.dims[j].blade = blade;
     }
   }
   const Eigen::MatrixXd u = unit_design(study.sampling, study.samples, static_cast<int>(d.dims.size()), study.seed);
@@ -117,7 +124,7 @@ Design make_design(const Study& study, const Baseline& b) {
   }
   for (int i = 0; i < d.samples(); ++i) {
     try {
-      (void)station_inputs(study, b, d, i);
+      for (int k = 0; k < (per_blade_sections(study) ? b.rotor.blades : 1); ++k) (void)station_inputs(study, b, d, i, k);
       dyn::RotorModel r = b.rotor;
       apply_blade_properties(study, d, i, r);
     } catch (const InputError& e) {
@@ -127,7 +134,12 @@ Design make_design(const Study& study, const Baseline& b) {
   return d;
 }
 
-std::vector<StationInputs> station_inputs(const Study& study, const Baseline& b, const Design& d, int sample) {
+bool per_blade_sections(const Study& study) {
+  return std::any_of(study.parameters.begin(), study.parameters.end(),
+                     [](const Parameter& p) { return p.per_blade && p.target != TargetKind::BladeProperty; });
+}
+
+std::vector<StationInputs> station_inputs(const Study& study, const Baseline& b, const Design& d, int sample, int blade) {
   std::vector<StationInputs> out(b.stations.size());
   for (std::size_t k = 0; k < b.stations.size(); ++k) {
     const BaselineStation& s = b.stations[k];
@@ -139,6 +151,7 @@ std::vector<StationInputs> station_inputs(const Study& study, const Baseline& b,
     for (std::size_t j = 0; j < d.dims.size(); ++j) {
       const Dimension& dim = d.dims[j];
       if (dim.station >= 0 && dim.station != static_cast<int>(k)) continue;
+      if (dim.blade >= 0 && dim.blade != blade) continue;
       const Parameter& p = study.parameters[dim.parameter];
       const double v = d.values(sample, static_cast<Eigen::Index>(j));
       if (p.target == TargetKind::BladeProperty) continue;  // the whole blade: apply_blade_properties
@@ -174,9 +187,10 @@ std::vector<StationInputs> station_inputs(const Study& study, const Baseline& b,
 }
 
 void apply_blade_properties(const Study& study, const Design& d, int sample, dyn::RotorModel& rotor) {
+  // Every blade's difference, starting from what the rotor has (a blade's own stations).
   std::vector<dyn::BladeDifference> per(static_cast<std::size_t>(rotor.blades));
-  for (int k = 0; k < rotor.blades; ++k) per[static_cast<std::size_t>(k)].blade = k + 1;
-  bool dissimilar = false;
+  for (int k = 0; k < rotor.blades; ++k) per[static_cast<std::size_t>(k)] = dyn::difference_of(rotor, k);
+  bool dissimilar = !rotor.differences.empty();
   double mass = 1.0, stiffness = 1.0, pitch = 0.0;  // draws for every blade
   for (std::size_t j = 0; j < d.dims.size(); ++j) {
     const Dimension& dim = d.dims[j];
@@ -199,9 +213,12 @@ void apply_blade_properties(const Study& study, const Design& d, int sample, dyn
     dissimilar = true;
   }
   if (mass != 1.0 || stiffness != 1.0) {
+    // Every blade alike in this: the blade itself scaled, and every blade's own stations with it.
     dyn::RotorModel scaled = rotor;
-    scaled.differences = {{1, mass, stiffness, 0.0}};
-    rotor.blade = dyn::blade_of(scaled, 0);  // every blade alike: the blade itself scaled
+    scaled.differences = {{1, mass, stiffness, 0.0, {}}};
+    rotor.blade = dyn::blade_of(scaled, 0);
+    for (dyn::BladeDifference& bd : per)
+      for (dyn::Station& st : bd.stations) st.mass *= mass, st.stiffness *= stiffness;
   }
   if (pitch != 0.0) {
     for (dyn::BladeDifference& bd : per) bd.pitch_offset_deg += pitch;

@@ -28,8 +28,8 @@ Outputs sample_inputs(const Design& design, int id) {
   return in;
 }
 
-std::vector<SectionProperties> Evaluator::sections(int id, SampleResult* stats) {
-  const std::vector<StationInputs> in = station_inputs(study_, baseline_, design_, id);
+std::vector<SectionProperties> Evaluator::sections(int id, SampleResult* stats, int blade) {
+  const std::vector<StationInputs> in = station_inputs(study_, baseline_, design_, id, blade);
   std::vector<SectionProperties> props(in.size());
   for (std::size_t k = 0; k < in.size(); ++k) {
     const BaselineStation& s = baseline_.stations[k];
@@ -74,13 +74,26 @@ SampleResult Evaluator::run(int id) {
   r.id = id;
   try {
     const std::vector<SectionProperties> props = sections(id, &r);
-    r.sections_s = since(t0);
     dyn::RotorModel rotor = baseline_.rotor;
-    for (std::size_t k = 0; k < props.size(); ++k) {
-      dyn::Station& st = rotor.blade.stations[baseline_.first_section + k];
-      st.stiffness = props[k].timoshenko;
-      st.mass = props[k].mass;
+    auto set_stations = [&](std::vector<dyn::Station>& stations, const std::vector<SectionProperties>& p) {
+      for (std::size_t k = 0; k < p.size(); ++k) {
+        dyn::Station& st = stations[baseline_.first_section + k];
+        st.stiffness = p[k].timoshenko;
+        st.mass = p[k].mass;
+      }
+    };
+    set_stations(rotor.blade.stations, props);
+    if (per_blade_sections(study_)) {
+      // Every other blade with its own draws: its own sections (blade 1's are the sample's outputs).
+      for (int k = 1; k < rotor.blades; ++k) {
+        dyn::BladeDifference bd;
+        bd.blade = k + 1;
+        bd.stations = rotor.blade.stations;
+        set_stations(bd.stations, sections(id, &r, k));
+        rotor.differences.push_back(std::move(bd));
+      }
     }
+    r.sections_s = since(t0);
     apply_blade_properties(study_, design_, id, rotor);
     const SampleModel model{rotor, props, baseline_};
     for (const auto& stage : stages_) stage->run(model, r.outputs);

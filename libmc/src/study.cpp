@@ -165,9 +165,6 @@ Parameter parse_parameter(const StrictYaml& ctx, const YAML::Node& n, const std:
   if (n["max"]) p.max = ctx.number(n["max"], p.item + ".max");
   if (n["per_station"]) p.per_station = flag(ctx, n["per_station"], p.item + ".per_station");
   if (n["per_blade"]) p.per_blade = flag(ctx, n["per_blade"], p.item + ".per_blade");
-  if (p.per_blade && p.target != TargetKind::BladeProperty)
-    ctx.fail(p.item + ".per_blade",
-             "only for a blade_property (a material or layer drawn per blade would need every blade's own sections)");
   if (p.per_station && p.target == TargetKind::BladeProperty)
     ctx.fail(p.item + ".per_station", "a blade_property acts on the whole blade (use per_blade for one draw per blade)");
   if (p.cov && p.property == Property::PitchOffset) ctx.fail(p.item + ".cov", "a pitch offset has no relative scatter: give sd");

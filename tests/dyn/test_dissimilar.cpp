@@ -58,7 +58,7 @@ TEST(Dissimilar, NominalDifferencesReproduceIdenticalBlades) {
   o.elements = 12;
   const FlightResult same = analyse_flight(r, f, o);
   ASSERT_TRUE(same.converged);
-  for (int k = 1; k <= r.blades; ++k) r.differences.push_back({k, 1.0, 1.0, 0.0});
+  for (int k = 1; k <= r.blades; ++k) r.differences.push_back({k, 1.0, 1.0, 0.0, {}});
   const FlightResult all = analyse_flight(r, f, o);
   ASSERT_TRUE(all.converged);
   const double T = same.perf.thrust_N;
@@ -90,7 +90,7 @@ TEST(Dissimilar, NominalDifferencesReproduceIdenticalBladesWithDynamicStall) {
   o.elements = 12;
   const FlightResult same = analyse_flight(r, f, o);
   ASSERT_TRUE(same.converged);
-  r.differences.push_back({3, 1.0, 1.0, 0.0});
+  r.differences.push_back({3, 1.0, 1.0, 0.0, {}});
   const FlightResult all = analyse_flight(r, f, o);
   ASSERT_TRUE(all.converged);
   const double dc = std::max({std::abs(all.theta0_deg - same.theta0_deg), std::abs(all.theta1c_deg - same.theta1c_deg),
@@ -108,7 +108,7 @@ TEST(Dissimilar, HeavyBladeGivesTheMassImbalanceForce) {
   AeroRotor r = test::clamped_rigid_rotor(0.3, 3);
   r.in.aero.air.density = 1e-12;      // [kg/m^3]: in vacuo, the structure alone
   const double eps = 0.05, m = 10.0;  // mass scale - 1 [-]; the blade's mass per length [kg/m]
-  r.differences.push_back({1, 1.0 + eps, 1.0, 0.0});
+  r.differences.push_back({1, 1.0 + eps, 1.0, 0.0, {}});
   AeroelasticOptions o;
   o.elements = 8;
   o.modes = 3;
@@ -135,7 +135,7 @@ TEST(Dissimilar, HarmonicBalanceEqualsTimeMarchingWithOneBladeDifferent) {
   // Three blades on offset hinges, dynamic inflow; blade 2 heavier with a pitch offset. The same
   // linearised models in both methods (no linearisation updates).
   AeroRotor r = test::offset_rotor(8.0, -8.0, 0.05, InflowKind::PittPeters, 3);
-  r.differences.push_back({2, 1.1, 1.0, 0.5});
+  r.differences.push_back({2, 1.1, 1.0, 0.5, {}});
   AeroelasticOptions o;
   o.elements = 10;
   o.modes = 1;
@@ -177,13 +177,13 @@ TEST(Dissimilar, BadDifferencesNameTheEntry) {
     }
     return std::string("(accepted)");
   };
-  EXPECT_NE(message({{4, 1.0, 1.0, 0.0}}).find("blade_differences[0].blade"), std::string::npos);
-  EXPECT_NE(message({{1, 1.0, 1.0, 0.0}, {1, 1.1, 1.0, 0.0}}).find("listed twice"), std::string::npos);
-  EXPECT_NE(message({{2, -1.0, 1.0, 0.0}}).find("mass_scale"), std::string::npos);
-  EXPECT_NE(message({{2, 1.0, 0.0, 0.0}}).find("stiffness_scale"), std::string::npos);
-  EXPECT_NE(message({{2, 1.0, 1.0, 30.0}}).find("pitch_offset_deg"), std::string::npos);
+  EXPECT_NE(message({{4, 1.0, 1.0, 0.0, {}}}).find("blade_differences[0].blade"), std::string::npos);
+  EXPECT_NE(message({{1, 1.0, 1.0, 0.0, {}}, {1, 1.1, 1.0, 0.0, {}}}).find("listed twice"), std::string::npos);
+  EXPECT_NE(message({{2, -1.0, 1.0, 0.0, {}}}).find("mass_scale"), std::string::npos);
+  EXPECT_NE(message({{2, 1.0, 0.0, 0.0, {}}}).find("stiffness_scale"), std::string::npos);
+  EXPECT_NE(message({{2, 1.0, 1.0, 30.0, {}}}).find("pitch_offset_deg"), std::string::npos);
   r.in.aero.inflow.kind = InflowKind::VortexWake;
-  EXPECT_NE(message({{2, 1.0, 1.0, 0.5}}).find("vortex_wake"), std::string::npos);
+  EXPECT_NE(message({{2, 1.0, 1.0, 0.5, {}}}).find("vortex_wake"), std::string::npos);
 }
 
 }  // namespace

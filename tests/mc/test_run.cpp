@@ -14,6 +14,7 @@
 #include "cbm/mc/design.hpp"
 #include "cbm/mc/evaluate.hpp"
 #include "cbm/mc/run.hpp"
+#include "cbm/mc/stage.hpp"
 
 namespace cbm::mc {
 namespace {
@@ -170,6 +171,28 @@ TEST(Run, PerBladeDrawsRunTheDissimilarRotor) {
   const OutputStats* ct = r.summary.find("flight/CT");
   ASSERT_NE(ct, nullptr);
   EXPECT_NEAR(ct->mean, 0.006, 1e-8);  // still trimmed to its target
+}
+
+TEST(Run, PerBladeMaterialDrawsAnalyseEveryBladesSections) {
+  // A material drawn per blade: each blade's sections are analysed with its own draw, so the blades
+  // differ in mass and the flight sees a dissimilar rotor.
+  use_single_threaded_blas();
+  Study s = parse_study(
+      "rotor: rotor_aero.yaml\nsamples: 2\nsampling: lhs\nseed: 5\nstages: [sections, flight]\n"
+      "parameters:\n  - {material: im_carbon, property: rho, distribution: normal, cov: 0.05, per_blade: true}\n",
+      (kData / "blade_material_study.yaml").string(), kData.string());
+  const Baseline b = load_baseline(s, 1);
+  const Design d = make_design(s, b);
+  const auto stages = make_stages(s, b);
+  Evaluator ev(s, b, d, stages);
+  const std::vector<SectionProperties> p1 = ev.sections(0, nullptr, 0), p2 = ev.sections(0, nullptr, 1);
+  EXPECT_NE(p1[0].mass(0, 0), p2[0].mass(0, 0));
+  const SampleResult r = ev.run(0);
+  ASSERT_TRUE(r.ok) << r.error;
+  double split = -1.0;
+  for (const auto& [name, v] : r.outputs)
+    if (name == "flight/track_split_m") split = v;
+  EXPECT_GT(split, 0.0);  // the blades fly out of track
 }
 
 }  // namespace

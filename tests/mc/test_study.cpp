@@ -228,13 +228,6 @@ TEST(Study, PerBladeDrawsMakeTheBladesOfASampleDiffer) {
   EXPECT_DOUBLE_EQ(r.blade.stations[0].stiffness(3, 3), d.values(0, 8) * k0);
   // The section draws do not see the blade properties.
   for (const StationInputs& in : station_inputs(s, b, d, 0)) EXPECT_FALSE(in.materials_changed || in.angles_changed);
-  expect_error(
-      [] {
-        (void)parse(
-            study_text("  - {material: ht_carbon, property: E_1, distribution: normal, cov: 0.07, "
-                       "per_blade: true}\n"));
-      },
-      {"s.yaml", "parameters[0]", "per_blade", "only for a blade_property"});
   expect_error([] { (void)parse(study_text("  - {blade_property: mass_scal, distribution: normal, cov: 0.01}\n")); },
                {"parameters[0].blade_property", "unknown blade property 'mass_scal'"});
   expect_error([] { (void)parse(study_text("  - {blade_property: pitch_offset_deg, distribution: normal, cov: 0.01}\n")); },
@@ -242,6 +235,25 @@ TEST(Study, PerBladeDrawsMakeTheBladesOfASampleDiffer) {
   expect_error(
       [] { (void)parse(study_text("  - {blade_property: mass_scale, property: rho, distribution: normal, cov: 0.01}\n")); },
       {"parameters[0].property", "names its property itself"});
+}
+
+TEST(Study, PerBladeMaterialDrawsGiveEveryBladeItsOwnSections) {
+  // A material drawn per blade: one dimension per blade, each blade's stations see only its own.
+  const Study s =
+      parse(study_text("  - {material: ht_carbon, property: E_1, distribution: normal, cov: 0.07, per_blade: true}\n"
+                       "  - {layer: box_45, property: orientation, distribution: normal, sd_deg: 5}\n"));
+  EXPECT_TRUE(per_blade_sections(s));
+  const Baseline b = load_baseline(s, 1);
+  const Design d = make_design(s, b);
+  ASSERT_EQ(d.dims.size(), 5u);
+  EXPECT_EQ(d.dims[0].name, "blade1/ht_carbon/E_1");
+  EXPECT_EQ(d.dims[3].name, "blade4/ht_carbon/E_1");
+  EXPECT_EQ(d.dims[3].blade, 3);
+  EXPECT_EQ(d.dims[4].blade, -1);
+  const int ht = b.material_index("ht_carbon");
+  const auto in1 = station_inputs(s, b, d, 0, 0), in2 = station_inputs(s, b, d, 0, 1);
+  EXPECT_NE(in1[0].materials[ht].C(0, 0), in2[0].materials[ht].C(0, 0));  // independent draws per blade
+  EXPECT_EQ(in1[0].orientation_offset, in2[0].orientation_offset);        // one draw for every blade
 }
 
 TEST(Study, CanonicalHashCoversTheStudyNotItsLocation) {

@@ -86,8 +86,9 @@ void JacobianLU::compute(const Eigen::MatrixXd& J, const std::vector<int>& start
       full_.compute(J);
       return;
     }
-    Y_.middleRows(a, e - a) = blk_.back().solve(J.block(a, border, e - a, m));
+    if (m > 0) Y_.middleRows(a, e - a) = blk_.back().solve(J.block(a, border, e - a, m));
   }
+  if (m == 0) return;  // no inflow states and no controls: the blocks are the whole matrix
   R_ = J.bottomLeftCorner(m, border);
   schur_.compute(J.bottomRightCorner(m, m) - R_ * Y_);
 }
@@ -99,6 +100,7 @@ Eigen::VectorXd JacobianLU::solve(const Eigen::VectorXd& r) const {
     const int a = starts_[b], e = b + 1 < starts_.size() ? starts_[b + 1] : border_;
     y.segment(a, e - a) = blk_[b].solve(r.segment(a, e - a));
   }
+  if (n_ == border_) return y;
   const Eigen::VectorXd xm = schur_.solve(r.tail(n_ - border_) - R_ * y);
   Eigen::VectorXd x(n_);
   x.head(border_) = y - Y_ * xm;

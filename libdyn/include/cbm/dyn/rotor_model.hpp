@@ -23,6 +23,9 @@ struct BladeDifference {
   double mass_scale = 1.0;       // [-]
   double stiffness_scale = 1.0;  // [-]
   double pitch_offset_deg = 0.0;
+  /// The blade's own stations (a Monte-Carlo sample's per-blade section draws), scaled like the
+  /// nominal ones; empty: the nominal blade's.
+  std::vector<Station> stations;
 };
 
 struct RotorModel {
@@ -45,7 +48,8 @@ void validate_differences(const RotorModel& rotor, const std::string& source);
 /// The difference of blade k (0-based; nominal when it has none).
 BladeDifference difference_of(const RotorModel& rotor, int k);
 
-/// The blade model of blade k (0-based): the nominal blade with its mass and stiffness scaled.
+/// The blade model of blade k (0-based): the nominal blade (with its own stations when it has them)
+/// with its mass and stiffness scaled.
 BladeModel blade_of(const RotorModel& rotor, int k);
 
 }  // namespace cbm::dyn

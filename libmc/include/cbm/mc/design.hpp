@@ -52,11 +52,17 @@ struct StationInputs {
 };
 
 /// The sample's blade properties (per-blade draws as blade_differences; draws for every blade
-/// scale the rotor's blade itself) applied to a rotor with the sample's sections.
+/// scale the rotor's blade itself, and any blade's own stations) applied to a rotor with the sample's
+/// sections.
 void apply_blade_properties(const Study& study, const Design& design, int sample, dyn::RotorModel& rotor);
 
 /// The sample's inputs at every station (InputError naming the material if its drawn constants
 /// are not admissible).
-std::vector<StationInputs> station_inputs(const Study& study, const Baseline& baseline, const Design& design, int sample);
+/// `blade`: the blade (0-based) whose per-blade draws apply (the draws for every blade always do).
+std::vector<StationInputs> station_inputs(const Study& study, const Baseline& baseline, const Design& design, int sample,
+                                          int blade = 0);
+
+/// True when some material or layer is drawn per blade: every blade of a sample has its own sections.
+bool per_blade_sections(const Study& study);
 
 }  // namespace cbm::mc

@@ -32,8 +32,9 @@ class Evaluator {
   Evaluator(const Study& study, const Baseline& baseline, const Design& design,
             const std::vector<std::unique_ptr<Stage>>& stages);
   SampleResult run(int id);
-  /// The sample's section properties only (tests, benchmarks).
-  std::vector<SectionProperties> sections(int id, SampleResult* stats = nullptr);
+  /// The sample's section properties only (tests, benchmarks), of blade `blade` (0-based; per-blade
+  /// draws).
+  std::vector<SectionProperties> sections(int id, SampleResult* stats = nullptr, int blade = 0);
 
  private:
   const Study& study_;

@@ -11,10 +11,10 @@
 //   - {layer: box_45, property: orientation, distribution: normal, sd_deg: 5.0}
 //   - {blade_property: mass_scale, distribution: normal, cov: 0.01, per_blade: true}
 //
-// A blade_property (mass_scale, stiffness_scale, pitch_offset_deg: FORMATS.md section 7's
-// blade_differences) with per_blade: true is drawn for every blade of a sample, so the blades of a
-// sample differ; without it one draw applies to every blade. Materials and layers are drawn for the
-// whole rotor (per_blade on them would need every blade's own sections: refused).
+// A parameter with per_blade: true is drawn for every blade of a sample, so the blades of a sample
+// differ: a blade_property (mass_scale, stiffness_scale, pitch_offset_deg: FORMATS.md section 7's
+// blade_differences), or a material or layer (every blade's sections are then analysed with its own
+// draws). Without it one draw applies to every blade.
 //
 // Extensions beyond FORMATS.md (same keys style): `sd` (absolute standard deviation in the unit of
 // the property), `min`/`max` for a uniform distribution (a uniform given `cov`, `sd` or `sd_deg`
