@@ -210,9 +210,8 @@ void add_flight(CLI::App& app) {
       std::cout << fmt::format("  pitch link (blade 1): moment {:.5g} .. {:.5g} N m (nose up on the blade)\n", *plo, *phi);
     }
     if (!f.tracking_tip_flap_m.empty()) {
-      const auto [lo, hi] = std::minmax_element(f.tracking_tip_flap_m.begin(), f.tracking_tip_flap_m.end());
       std::cout << fmt::format("  track (blade_differences): mean tip flap {:.4f} m per blade, split {:.4f} m\n",
-                               fmt::join(f.tracking_tip_flap_m, ", "), *hi - *lo);
+                               fmt::join(f.tracking_tip_flap_m, ", "), dyn::track(f).split_m);
     }
     std::cout << "  modes:";
     for (const dyn::ModeSummary& m : f.modes)

@@ -44,24 +44,28 @@ BladeDifference difference_of(const RotorModel& rotor, int k) {
   return nominal;
 }
 
+BladeModel scaled(BladeModel b, double mass_scale, double stiffness_scale) {
+  if (mass_scale == 1.0 && stiffness_scale == 1.0) return b;
+  for (Station& s : b.stations) {
+    s.mass *= mass_scale;
+    s.stiffness *= stiffness_scale;
+  }
+  for (NonstructuralMass& n : b.nonstructural) {
+    n.mass *= mass_scale;
+    n.torsional_inertia *= mass_scale;
+  }
+  if (b.tip_mass) {
+    b.tip_mass->mass *= mass_scale;
+    b.tip_mass->inertia *= mass_scale;
+  }
+  return b;
+}
+
 BladeModel blade_of(const RotorModel& rotor, int k) {
   const BladeDifference d = difference_of(rotor, k);
   BladeModel b = rotor.blade;
   if (!d.stations.empty()) b.stations = d.stations;
-  if (d.mass_scale == 1.0 && d.stiffness_scale == 1.0) return b;
-  for (Station& s : b.stations) {
-    s.mass *= d.mass_scale;
-    s.stiffness *= d.stiffness_scale;
-  }
-  for (NonstructuralMass& n : b.nonstructural) {
-    n.mass *= d.mass_scale;
-    n.torsional_inertia *= d.mass_scale;
-  }
-  if (b.tip_mass) {
-    b.tip_mass->mass *= d.mass_scale;
-    b.tip_mass->inertia *= d.mass_scale;
-  }
-  return b;
+  return scaled(std::move(b), d.mass_scale, d.stiffness_scale);
 }
 
 }  // namespace cbm::dyn

@@ -212,14 +212,10 @@ void apply_blade_properties(const Study& study, const Design& d, int sample, dyn
     if (p.property == Property::PitchOffset) bd.pitch_offset_deg += v;
     dissimilar = true;
   }
-  if (mass != 1.0 || stiffness != 1.0) {
-    // Every blade alike in this: the blade itself scaled, and every blade's own stations with it.
-    dyn::RotorModel scaled = rotor;
-    scaled.differences = {{1, mass, stiffness, 0.0, {}}};
-    rotor.blade = dyn::blade_of(scaled, 0);
-    for (dyn::BladeDifference& bd : per)
-      for (dyn::Station& st : bd.stations) st.mass *= mass, st.stiffness *= stiffness;
-  }
+  // Draws for every blade: the blade itself scaled, and every blade's own stations with it.
+  rotor.blade = dyn::scaled(rotor.blade, mass, stiffness);
+  for (dyn::BladeDifference& bd : per)
+    for (dyn::Station& st : bd.stations) st.mass *= mass, st.stiffness *= stiffness;
   if (pitch != 0.0) {
     for (dyn::BladeDifference& bd : per) bd.pitch_offset_deg += pitch;
     dissimilar = true;

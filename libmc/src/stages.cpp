@@ -179,8 +179,7 @@ class FlightStage : public Stage {
       const double T = std::abs(f.hub_fixed.c[2].cos.at(0)), Q = std::abs(f.hub_fixed.c[5].cos.at(0));
       for (std::size_t c = 0; c < 6; ++c)
         out.emplace_back(std::string("flight/1P/") + names[c], f.hub_fixed.c[c].amplitude(1) / (c < 3 ? T : Q));
-      const auto [tlo, thi] = std::minmax_element(f.tracking_tip_flap_m.begin(), f.tracking_tip_flap_m.end());
-      out.emplace_back("flight/track_split_m", *thi - *tlo);
+      out.emplace_back("flight/track_split_m", dyn::track(f).split_m);
     }
   }
 

@@ -37,6 +37,16 @@ FlightSpec given_controls(double mu, double theta0_deg, double theta1s_deg) {
   return f;
 }
 
+/// A wind-tunnel trim (thrust and zero 1/rev flapping) at mu, shaft angle [deg] and CT.
+FlightSpec wind_tunnel(double mu, double shaft_deg, double ct) {
+  FlightSpec f;
+  f.mu = mu;
+  f.shaft_deg = shaft_deg;
+  f.trim.type = TrimType::WindTunnel;
+  f.trim.ct = ct;
+  return f;
+}
+
 /// Largest |a - b| over the harmonics of the six hub-load components [N, N m].
 double hub_difference(const FlightResult& a, const FlightResult& b) {
   double d = 0.0;
@@ -49,11 +59,7 @@ double hub_difference(const FlightResult& a, const FlightResult& b) {
 
 TEST(Dissimilar, NominalDifferencesReproduceIdenticalBlades) {
   AeroRotor r = test::elastic_rotor(InflowKind::PittPeters, 4);
-  FlightSpec f;
-  f.mu = 0.2;
-  f.shaft_deg = -3.0;
-  f.trim.type = TrimType::WindTunnel;
-  f.trim.ct = 0.0065;
+  const FlightSpec f = wind_tunnel(0.2, -3.0, 0.0065);
   AeroelasticOptions o;
   o.elements = 12;
   const FlightResult same = analyse_flight(r, f, o);
@@ -81,11 +87,7 @@ TEST(Dissimilar, NominalDifferencesReproduceIdenticalBladesWithDynamicStall) {
   // takes another path to the same answer, within its tolerance on the increments (1e-5).
   AeroRotor r = test::elastic_rotor(InflowKind::PittPeters, 4);
   r.in.aero.lifting_line.unsteady = UnsteadyModel::LeishmanBeddoes;
-  FlightSpec f;
-  f.mu = 0.3;
-  f.shaft_deg = -5.0;
-  f.trim.type = TrimType::WindTunnel;
-  f.trim.ct = 0.008;
+  const FlightSpec f = wind_tunnel(0.3, -5.0, 0.008);
   AeroelasticOptions o;
   o.elements = 12;
   const FlightResult same = analyse_flight(r, f, o);

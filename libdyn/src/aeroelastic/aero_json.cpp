@@ -142,12 +142,10 @@ std::string flight_json(const FlightResult& f, int indent) {
   j["vibratory"] = {{std::to_string(f.blades) + "P", vib}};
   if (!f.tracking_tip_flap_m.empty()) {
     // Dissimilar blades: each blade's mean tip flap, then their mean, and the split (max - min).
-    json t = f.tracking_tip_flap_m;
-    double mean = 0.0;
-    for (const double v : f.tracking_tip_flap_m) mean += v / static_cast<double>(f.tracking_tip_flap_m.size());
-    t.push_back(mean);
-    const auto [lo, hi] = std::minmax_element(f.tracking_tip_flap_m.begin(), f.tracking_tip_flap_m.end());
-    j["tracking"] = {{"tip_flap_m", t}, {"split_m", *hi - *lo}};
+    const Track t = track(f);
+    json z = f.tracking_tip_flap_m;
+    z.push_back(t.mean_m);
+    j["tracking"] = {{"tip_flap_m", z}, {"split_m", t.split_m}};
   }
   j["modes"] = json::array();
   for (const ModeSummary& m : f.modes)

@@ -322,8 +322,9 @@ void write_flight_svgs(const FlightResult& f, const std::filesystem::path& dir) 
   if (!f.tracking_tip_flap_m.empty()) {
     // Track: each blade's mean tip flap against the blades' mean (what a tracking check shows) [mm].
     const std::vector<double>& z = f.tracking_tip_flap_m;
-    double mean = 0.0, dmax = 0.0;
-    for (const double v : z) mean += v / static_cast<double>(z.size());
+    const Track t = track(f);
+    const double mean = t.mean_m;
+    double dmax = 0.0;
     for (const double v : z) dmax = std::max(dmax, std::abs(v - mean) * 1e3);
     Svg svg(860, 420);
     Axes a{90, 70, 700, 270, 0.5, static_cast<double>(z.size()) + 0.5, -1.15 * std::max(dmax, 1e-3), 1.15 * std::max(dmax, 1e-3)};
@@ -335,8 +336,7 @@ void write_flight_svgs(const FlightResult& f, const std::filesystem::path& dir) 
       svg.text(a.px(x), a.y0 + a.h + 16, fmt::format("{}", k + 1), 11, "middle");
     }
     svg.text(90, 40,
-             fmt::format("Blade track (blade_differences): split {:.1f} mm, mean tip flap {:.3f} m",
-                         (*std::max_element(z.begin(), z.end()) - *std::min_element(z.begin(), z.end())) * 1e3, mean),
+             fmt::format("Blade track (blade_differences): split {:.1f} mm, mean tip flap {:.3f} m", t.split_m * 1e3, mean),
              plot::TextStyle{14, "start", "#000", 0.0, true});
     svg.text(90, 390, sub, 11, "start", "#333");
     save(svg, dir / "flight_tracking.svg");

@@ -1,4 +1,5 @@
 // Hover and forward flight: the model set-up, the linearisation updates, trim, and the outputs.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -34,6 +35,16 @@ const char* to_string(TrimType t) {
 }
 
 double HarmonicSet::amplitude(std::size_t n) const { return std::hypot(cos.at(n), sin.at(n)); }
+
+Track track(const FlightResult& f) {
+  const std::vector<double>& z = f.tracking_tip_flap_m;
+  Track t;
+  if (z.empty()) return t;
+  for (const double v : z) t.mean_m += v / static_cast<double>(z.size());
+  const auto [lo, hi] = std::minmax_element(z.begin(), z.end());
+  t.split_m = *hi - *lo;
+  return t;
+}
 
 namespace {
 

@@ -228,6 +228,13 @@ struct HoverResult {
   double seconds = 0.0;
 };
 
+/// The track of a flight's dissimilar blades: the blades' mean tip flap and the split (highest
+/// less lowest blade) [m]; zeros for identical blades (no FlightResult::tracking_tip_flap_m).
+struct Track {
+  double mean_m = 0.0, split_m = 0.0;
+};
+Track track(const FlightResult& f);
+
 /// Hover: each collective [deg] of the list, or each thrust coefficient target (collective trimmed).
 HoverResult analyse_hover(const RotorModel& rotor, const AeroelasticInputs& inputs, const HoverSpec& spec,
                           const AeroelasticOptions& options = {});

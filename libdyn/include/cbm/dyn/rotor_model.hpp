@@ -48,6 +48,10 @@ void validate_differences(const RotorModel& rotor, const std::string& source);
 /// The difference of blade k (0-based; nominal when it has none).
 BladeDifference difference_of(const RotorModel& rotor, int k);
 
+/// The blade with its whole mass (sections, non-structural and tip mass) and its sections' 6x6
+/// stiffness scaled.
+BladeModel scaled(BladeModel blade, double mass_scale, double stiffness_scale);
+
 /// The blade model of blade k (0-based): the nominal blade (with its own stations when it has them)
 /// with its mass and stiffness scaled.
 BladeModel blade_of(const RotorModel& rotor, int k);
