@@ -148,6 +148,7 @@ void add_flight(CLI::App& app) {
   struct Options : AeroOptions {
     double mu = NAN, shaft = NAN, ct = NAN;
     bool strength = false;
+    bool coupled = false;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -162,6 +163,9 @@ void add_flight(CLI::App& app) {
   cmd->add_option("--method", opt->method,
                   "periodic solution: harmonic_balance (default) or time_marching (the check; trim none)")
       ->check(CLI::IsMember({"harmonic_balance", "time_marching"}));
+  cmd->add_flag("--coupled", opt->coupled,
+                "solve the hub's motion with the rotor on the rotor file's airframe (FORMATS.md section 12): "
+                "vibration.json, vibration_*.svg beside flight.json");
   cmd->add_flag("--strength", opt->strength,
                 "ply strength at the analysed SONATA sections over the revolution (<section>_strength.json/.csv/.svg, "
                 "blade_strength.json, spanwise_strength.svg)");
@@ -185,6 +189,9 @@ void add_flight(CLI::App& app) {
     }
     dyn::AeroelasticOptions options = analysis_options(*opt);
     if (opt->strength) options.section_load_stations = flight_strength_stations(rotor, sections, opt->input);
+    options.coupled = opt->coupled;
+    if (opt->coupled && !in.airframe)
+      throw InputError(opt->input, "airframe", "--coupled needs the rotor file's `airframe: FILE.yaml` (FORMATS.md section 12)");
     const auto t1 = std::chrono::steady_clock::now();
     opt->progress.stage("flight: trimming and solving the periodic response");
     const dyn::FlightResult f = analyse_flight(ra, spec, options);
@@ -213,6 +220,12 @@ void add_flight(CLI::App& app) {
       std::cout << fmt::format("  track (blade_differences): mean tip flap {:.4f} m per blade, split {:.4f} m\n",
                                fmt::join(f.tracking_tip_flap_m, ", "), dyn::track(f).split_m);
     }
+    print_warnings(f.warnings);
+    if (f.vibration) {
+      std::cout << fmt::format("  airframe {} (coupled; the blades' {:.1f} kg out of its modes), accelerations:\n",
+                               f.vibration->airframe, f.vibration->rotor_mass_kg);
+      print_vibration(*f.vibration);
+    }
     std::cout << "  modes:";
     for (const dyn::ModeSummary& m : f.modes)
       std::cout << fmt::format(" {} {} {:.2f}/rev;", dyn::to_string(m.kind), m.order, m.per_rev);
@@ -230,7 +243,8 @@ void add_flight(CLI::App& app) {
     std::cout << "wrote " << (dir / "flight.json").string()
               << ", flight_airloads.csv, flight_tip_response.svg, flight_section_loads.svg, flight_hub_loads.svg, "
               << (f.tracking_tip_flap_m.empty() ? "" : "flight_tracking.svg, ") << "flight_disk_alpha.svg, flight_disk_m2cn.svg"
-              << (f.wake ? ", wake.json, wake_geometry.svg" : "") << '\n';
+              << (f.wake ? ", wake.json, wake_geometry.svg" : "") << (f.vibration ? ", vibration.json, vibration_*.svg" : "")
+              << '\n';
     if (opt->strength && f.converged) {
       const auto t2 = std::chrono::steady_clock::now();
       opt->progress.stage("flight: ply strength over the revolution");

@@ -41,7 +41,9 @@ void print_modes(const dyn::AirframeModel& m, const dyn::VibrationResult& r) {
   std::cout << '\n';
 }
 
-void print_response(const dyn::VibrationResult& r) {
+}  // namespace
+
+void print_vibration(const dyn::VibrationResult& r) {
   std::cout << fmt::format("  {:<16} {:>5} {:>10} {:>10} {:>10}   largest modal parts of z\n", "point", "n/rev", "x [g]", "y [g]",
                            "z [g]");
   for (const dyn::PointResponse& p : r.points)
@@ -58,8 +60,6 @@ void print_response(const dyn::VibrationResult& r) {
                                h.accel_g[0].amplitude(), h.accel_g[1].amplitude(), h.accel_g[2].amplitude(), parts);
     }
 }
-
-}  // namespace
 
 void add_vibration(CLI::App& app) {
   auto opt = std::make_shared<Options>();
@@ -96,7 +96,7 @@ void add_vibration(CLI::App& app) {
                              opt->flight.empty() ? std::string() : " (flight " + opt->flight + ")", r.rpm);
     for (int n : r.harmonics) std::cout << ' ' << n;
     std::cout << "; accelerations (amplitudes, airframe frame):\n";
-    print_response(r);
+    print_vibration(r);
     const auto secs = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
     std::cout << fmt::format("time: reading {:.4f} s, response {:.5f} s\n", secs(t0, t1), secs(t1, t2));
     std::cout << "wrote " << (dir / "vibration.json").string();

@@ -3,6 +3,9 @@
 namespace CLI {
 class App;
 }
+namespace cbm::dyn {
+struct VibrationResult;
+}
 
 namespace cbm::cli {
 void add_solve(CLI::App& app);
@@ -16,4 +19,6 @@ void add_mc(CLI::App& app);
 void add_vibration(CLI::App& app);
 void add_airfoil(CLI::App& app);
 void add_manoeuvre(CLI::App& app);
+/// The point accelerations of an airframe response, one line per point and harmonic (cmd_vibration.cpp).
+void print_vibration(const dyn::VibrationResult& r);
 }  // namespace cbm::cli

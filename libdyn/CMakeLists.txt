@@ -15,6 +15,7 @@ add_library(cbm_dyn
   src/modes_io.cpp
   src/aeroelastic/aero_json.cpp
   src/aeroelastic/aero_svg.cpp
+  src/aeroelastic/airframe_coupling.cpp
   src/aeroelastic/analysis.cpp
   src/aeroelastic/blade_aero.cpp
   src/aeroelastic/blade_loads.cpp

@@ -318,12 +318,13 @@ bool has_aero_blocks(const YAML::Node& doc) {
 }
 
 const std::vector<std::string>& aero_keys() {
-  static const std::vector<std::string> k{"aero", "air", "inflow", "hover", "flight", "rotation", "gravity", "manoeuvre"};
+  static const std::vector<std::string> k{"aero",     "air",     "inflow",    "hover",   "flight",
+                                          "rotation", "gravity", "manoeuvre", "airframe"};
   return k;
 }
 
 void declare_aero_keys(KeySchema& s) {
-  s.add("", {"aero", "air", "inflow", "hover", "flight", "rotation", "gravity", "manoeuvre"});
+  s.add("", {"aero", "air", "inflow", "hover", "flight", "rotation", "gravity", "manoeuvre", "airframe"});
   s.add("aero", {"chord", "twist", "pitch_axis", "root_cutout", "airfoils", "tip_loss", "compressibility", "unsteady"});
   s.add("aero.chord", {"r", "m"});
   s.add("aero.twist", {"r", "deg"});
@@ -398,7 +399,15 @@ void read_aero_blocks(const YAML::Node& doc, const StrictYaml& y, const fs::path
     else if (v != "counterclockwise")
       rd.fail("rotation", fmt::format("unknown rotation '{}' (counterclockwise or clockwise)", v));
   }
-  out.aeroelastic = dyn::AeroelasticInputs{std::move(in), read_gravity(doc, y).value_or(0.0)};
+  out.aeroelastic = dyn::AeroelasticInputs{std::move(in), read_gravity(doc, y).value_or(0.0), nullptr};
+  if (const YAML::Node a = doc["airframe"]) {
+    // The airframe the hub sits on (FORMATS.md section 12), for `cbm flight --coupled`; its own
+    // reader names its file in errors.
+    const fs::path file = dir / rd.word(a, "airframe");
+    std::vector<std::string> warnings;
+    out.aeroelastic->airframe = std::make_shared<const dyn::AirframeModel>(dyn::read_airframe(file, &warnings));
+    for (const std::string& w : warnings) rd.warn(w);
+  }
 }
 
 }  // namespace detail

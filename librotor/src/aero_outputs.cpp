@@ -157,6 +157,13 @@ std::string flight_document(const RotorAnalysis& r, const dyn::FlightResult& f, 
   j["units"] = flight_units();
   j["models"] = models(r);
   j["airloads"] = airloads(f);
+  if (f.vibration) {
+    // The airframe the hub moved with (`--coupled`): its response is vibration.json beside this file.
+    j["models"]["airframe"] = {{"name", f.vibration->airframe},
+                               {"file", r.aeroelastic && r.aeroelastic->airframe ? r.aeroelastic->airframe->source : ""},
+                               {"coupled", true},
+                               {"blades_mass_removed_kg", f.vibration->rotor_mass_kg}};
+  }
   return j.dump(indent);
 }
 
@@ -190,6 +197,10 @@ void write_flight_outputs(const RotorAnalysis& r, const dyn::FlightResult& f, co
                          at(d.m2cn, i, s), at(d.m2cm, i, s), at(d.m2cc, i, s));
   write_csv(dir / "flight_airloads.csv", csv);
   dyn::write_flight_svgs(f, dir);
+  if (f.vibration) {
+    dyn::write_vibration_json(*f.vibration, dir / "vibration.json");
+    dyn::write_vibration_svgs(*f.vibration, dir);
+  }
 }
 
 }  // namespace cbm::rotor

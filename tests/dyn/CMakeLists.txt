@@ -20,6 +20,7 @@ add_executable(test_dyn
   test_mode_capacity.cpp
   test_airframe_response.cpp
   test_airframe_input.cpp
+  test_airframe_coupling.cpp
 )
 target_link_libraries(test_dyn PRIVATE cbm::dyn GTest::gtest_main nlohmann_json::nlohmann_json cbm_warnings)
 target_compile_definitions(test_dyn PRIVATE CBM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -144,6 +144,15 @@ AeroSetup::AeroSetup(const RotorModel& rotor, const AeroelasticInputs& in, const
     if (make_stations(sys, blade, aero->lifting_line, opt.aero_points).empty())
       throw InputError(rotor.name, "aero.root_cutout", "leaves no lifting span on the blade");
   }
+  if (opt.coupled) {
+    if (in.aero.inflow.kind == InflowKind::VortexWake)
+      throw InputError(rotor.name, "--coupled",
+                       "the airframe is not coupled to the vortex_wake inflow (use a momentum or finite-state model)");
+    double mass = 0.0;
+    for (int k = 0; k < solved_blades(); ++k) mass += beam_mass(build_beam_system(blade_model(k), {opt.elements}));
+    if (dissimilar.empty()) mass *= rotor.blades;
+    airframe = coupled_airframe(rotor.name, in, mass, opt.coupled_aerodynamics, &warnings);
+  }
   env.omega = omega;
   env.radius = blade.radius;
   env.density = aero->air.density;
@@ -284,11 +293,13 @@ Linearisation linearise_all(const AeroSetup& su, const AeroelasticOptions& opt, 
   return out;
 }
 
-std::unique_ptr<PeriodicProblem> make_problem(const Linearisation& lin, int blades, const TrimProblem& trim,
+std::unique_ptr<PeriodicProblem> make_problem(const AeroSetup& su, const Linearisation& lin, const TrimProblem& trim,
                                               const PeriodicOptions& po) {
   std::vector<BladeAero> aero;
   for (const auto& l : lin) aero.push_back(l->aero);
-  return std::make_unique<PeriodicProblem>(std::move(aero), blades, trim, po);
+  auto pb = std::make_unique<PeriodicProblem>(std::move(aero), su.blades, trim, po);
+  if (su.airframe) pb->set_airframe(su.airframe->coupling);
+  return pb;
 }
 
 /// A solution of the blades linearised as `from` expressed on the linearisation `to`.
@@ -394,7 +405,7 @@ Solved solve_condition(const AeroSetup& su, const AeroelasticOptions& opt, const
   Solved out;
   out.lin = linearise_all(su, opt, c0.theta0, warm ? warm->mean_aero : std::vector<Eigen::VectorXd>{},
                           warm ? &warm->lin : nullptr, V, c0.shaft);
-  out.problem = make_problem(out.lin, su.blades, trim, po);
+  out.problem = make_problem(su, out.lin, trim, po);
   // A neighbour's increments (FlightStart) from the first solution on: its mean loads then give the
   // linearisation points at once, where the quasi-steady ones would be corrected only at the end.
   if (us && us->active() && start && fits(start->increments, out.problem->basis().samples() * su.solved_blades(), us->size()))
@@ -415,7 +426,7 @@ Solved solve_condition(const AeroSetup& su, const AeroelasticOptions& opt, const
   auto relinearise = [&](PeriodicSolution from) {
     out.mean_aero = mean_aero_loads(*out.problem, from);  // with the unsteady increments when there are any
     Linearisation lin = linearise_all(su, opt, from.c.theta0, out.mean_aero, &out.lin, V, from.c.shaft);
-    auto pb = make_problem(lin, su.blades, trim, po);
+    auto pb = make_problem(su, lin, trim, po);
     // The increments belong to azimuths and stations, not to the linearisation: they carry over.
     pb->set_coefficient_increments(out.problem->coefficient_increments());
     PeriodicSolution s1 = reproject(out.lin, lin, *pb, from);
@@ -657,6 +668,8 @@ FlightResult detail::analyse_flight_then(const RotorModel& rotor, const Aeroelas
   } else {
     if (su.wake)
       throw InputError(rotor.name, "--method time_marching", "is not coupled to the vortex_wake inflow (use harmonic_balance)");
+    if (su.airframe)
+      throw InputError(rotor.name, "--method time_marching", "does not carry the coupled airframe (use harmonic_balance)");
     if (spec.trim.type != TrimType::None)
       throw InputError(rotor.name, "--method time_marching", "checks a given set of controls only (trim type none)");
     TimeMarchOptions to;
@@ -664,7 +677,7 @@ FlightResult detail::analyse_flight_then(const RotorModel& rotor, const Aeroelas
     to.max_revolutions = opt.max_revolutions;
     to.tolerance = opt.march_tolerance;
     sv.lin = linearise_all(su, opt, c.theta0, {}, nullptr, V, c.shaft);
-    sv.problem = make_problem(sv.lin, su.blades, trim, po);
+    sv.problem = make_problem(su, sv.lin, trim, po);
     const MarchResult mr = march_to_periodic(*sv.problem, c, ct_guess, to, us.active() ? &us : nullptr);
     sv.sol = mr.solution;
     if (us.active()) {
@@ -812,6 +825,9 @@ FlightResult detail::analyse_flight_then(const RotorModel& rotor, const Aeroelas
     const double ref = c6 < 3 ? T : Q;
     out.vibratory[c6] = ref > 0 ? out.hub_fixed.c[c6].amplitude(static_cast<std::size_t>(N)) / ref : 0.0;
   }
+  if (su.airframe && out.converged)
+    out.vibration = std::make_shared<VibrationResult>(coupled_vibration(*su.airframe, out, pb.dissimilar()));
+  out.warnings = su.warnings;
   if (opt.method == PeriodicMethod::HarmonicBalance && out.converged) {
     auto st = std::make_shared<FlightStart>();
     st->theta0 = s.c.theta0, st->theta1c = s.c.theta1c, st->theta1s = s.c.theta1s, st->shaft = s.c.shaft;

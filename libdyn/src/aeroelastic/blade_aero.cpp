@@ -179,6 +179,15 @@ InstantResult evaluate(const BladeAero& b, const InstantState& s, bool jacobian)
     r.A_deta = Eigen::MatrixXd::Zero(6, n);
     r.A_x = Eigen::MatrixXd::Zero(6, nx);
   }
+  const bool base = jacobian && s.motion && s.motion->aero;
+  Vector3d free_stream = Vector3d::Zero();  // rotating components (base_velocity's theta term)
+  if (base) {
+    r.Q_base = Eigen::MatrixXd::Zero(n, 9);
+    r.F_base = Eigen::MatrixXd::Zero(nx, 9);
+    r.A_base = Eigen::MatrixXd::Zero(6, 9);
+    const double V = flight_speed(env, env.shaft), Vx = V * std::cos(env.shaft);
+    free_stream = Vector3d(Vx * std::cos(s.psi), -Vx * std::sin(s.psi), V * std::sin(env.shaft));
+  }
   const double tpl = b.thrust_scale;  // dCT = f_z ds / tpl
   Eigen::VectorXd wx(nx), gx(nx);
   const std::vector<AeroStation>& stations = *b.stations;
@@ -189,6 +198,7 @@ InstantResult evaluate(const BladeAero& b, const InstantState& s, bool jacobian)
     const Vector6d vel = W * (at.psi[i] * dth1 + G * s.deta);
     Local L;
     L.k = {pos.head<3>(), pos.tail<3>(), vel.head<3>(), vel.tail<3>()};
+    if (s.motion && s.motion->aero) L.k.du += base_velocity(*s.motion, st.X0, s.psi, env);
     L.pos = station_position(st, L.k, env.radius);
     L.pos.rb = std::min(L.pos.rb, 1.0);
     const double psi_p = s.psi + L.pos.dpsi;
@@ -254,6 +264,21 @@ InstantResult evaluate(const BladeAero& b, const InstantState& s, bool jacobian)
     r.A_eta.noalias() += st.ds * Ya.block<6, 6>(0, 0) * G;
     r.A_deta.noalias() += st.ds * W * Ya.block<6, 6>(0, 6) * G;
     r.A_x.noalias() += (st.ds * Ya.col(12)) * gx.transpose();
+    if (base) {
+      // The base velocity R'v + (R'w) x X + (R'theta) x V_free adds to the station's du.
+      auto skew = [](const Vector3d& v) {
+        Matrix3d S;
+        S << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
+        return S;
+      };
+      Eigen::Matrix<double, 3, 9> Mb;
+      Mb << Matrix3d::Identity(), -skew(st.X0), -skew(free_stream);
+      const Eigen::Matrix<double, 10, 9> Yb = Y.block<10, 3>(0, 6) * Mb;
+      r.Q_base.noalias() += st.ds * (G.transpose() * Yb.topRows<6>());
+      r.F_base.noalias() += wx * (fs * Yb.row(6));
+      r.A_base.topRows<3>() += st.ds * Yb.topRows<3>();
+      r.A_base.bottomRows<3>() += st.ds * Yb.bottomRows<3>();
+    }
   }
   r.tip_flap = at.steady_tip(2) + at.psi_tip(2) * dth + at.G_tip.row(2).dot(s.eta);
   return r;
@@ -273,7 +298,8 @@ std::vector<aero::SectionFlow> station_flows(const BladeAero& b, const InstantSt
   for (std::size_t i = 0; i < stations.size(); ++i) {
     const Vector6d pos = at.steady[i] + at.psi[i] * dth + at.G[i] * s.eta;
     const Vector6d vel = m.omega * (at.psi[i] * dth1 + at.G[i] * s.deta);
-    const StationKinematics k{pos.head<3>(), pos.tail<3>(), vel.head<3>(), vel.tail<3>()};
+    StationKinematics k{pos.head<3>(), pos.tail<3>(), vel.head<3>(), vel.tail<3>()};
+    if (s.motion && s.motion->aero) k.du += base_velocity(*s.motion, stations[i].X0, s.psi, env);
     StationPosition p = station_position(stations[i], k, env.radius);
     p.rb = std::min(p.rb, 1.0);
     double lambda_i = b.inflow->induced(s.x, p.rb, s.psi + p.dpsi, flow);

@@ -4,6 +4,7 @@
 // balance Newton needs. All blades are alike; blade k at azimuth psi + 2 pi k / N is blade 0 later.
 #include <array>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -72,11 +73,18 @@ inline Vector3d gravity_rotating(double g, double shaft, double psi) {
   return g * Vector3d(std::sin(shaft) * std::cos(psi), -std::sin(shaft) * std::sin(psi), -std::cos(shaft));
 }
 
-/// The motion of the hub beyond the shaft's steady rotation (a manoeuvre), hub-frame components: the
-/// hub's angular velocity w [rad/s] and its rate dw [rad/s^2] (body rates, e.g. pitch about y), and
-/// the acceleration a of the hub centre [m/s^2] (beyond gravity, which BladeAero::gravity carries).
+/// The motion of the hub beyond the shaft's steady rotation (a manoeuvre, the airframe's vibration),
+/// hub-frame components: the hub's angular velocity w [rad/s] and its rate dw [rad/s^2] (body rates,
+/// e.g. pitch about y), and the acceleration a of the hub centre [m/s^2] (beyond gravity, which
+/// BladeAero::gravity carries). These load the blades through their inertia.
+/// With `aero` (the coupled airframe, small vibratory motion) the air sees the motion too: the hub's
+/// velocity v [m/s], its angular velocity w and its small rotation theta [rad] from the mean attitude
+/// (the free stream turned by -theta). A manoeuvre's attitude and rates change the flight state
+/// instead, which its own equations carry.
 struct HubMotion {
   Vector3d w = Vector3d::Zero(), dw = Vector3d::Zero(), a = Vector3d::Zero();
+  Vector3d v = Vector3d::Zero(), theta = Vector3d::Zero();
+  bool aero = false;
 };
 
 /// A hub frame vector in the rotating frame of a blade at azimuth psi (x radial, y toward the
@@ -86,13 +94,20 @@ inline Vector3d hub_to_rotating(const Vector3d& v, double psi) {
   return {c * v.x() + s * v.y(), -s * v.x() + c * v.y(), v.z()};
 }
 
+/// The inverse: rotating-frame components at azimuth psi back in the hub frame, R(psi) v.
+inline Vector3d rotating_to_hub(const Vector3d& v, double psi) {
+  const double c = std::cos(psi), s = std::sin(psi);
+  return {c * v.x() - s * v.y(), s * v.x() + c * v.y(), v.z()};
+}
+
 /// The rotating frame's motion at azimuth psi for rotor speed Omega [rad/s] under a hub motion:
 /// its angular velocity O = Omega z + w, the rate of O (the rotating components of dw less the
 /// transport Omega z x w, since w turns in the rotating frame) and the origin's acceleration.
 struct FrameMotion {
   Vector3d O = Vector3d::Zero(), dO = Vector3d::Zero(), a = Vector3d::Zero();
 };
-inline FrameMotion frame_motion(double omega, const HubMotion* hub, double psi) {
+inline FrameMotion frame_motion(double omega, const std::optional<HubMotion>& motion, double psi) {
+  const HubMotion* hub = motion ? &*motion : nullptr;
   FrameMotion f;
   f.O = Vector3d(0.0, 0.0, omega);
   if (!hub) return f;
@@ -115,6 +130,16 @@ inline Matrix3d motion_field_matrix(double omega, const FrameMotion& f) {
   return skew(f.dO) + So * So - Sz * Sz;
 }
 
+/// What the air sees of a vibrating hub (HubMotion::aero) at a section at X (rotating frame) of the
+/// blade at azimuth psi: the section moves by v + w x X more, and the free stream arrives turned by
+/// -theta, as if the section moved by theta x V_free as well (the inflow turns with the disc) [m/s].
+inline Vector3d base_velocity(const HubMotion& h, const Vector3d& X, double psi, const AeroEnvironment& env) {
+  const double V = flight_speed(env, env.shaft);
+  const double Vx = V * std::cos(env.shaft), Vz = V * std::sin(env.shaft);
+  const Vector3d free(Vx * std::cos(psi), -Vx * std::sin(psi), Vz);
+  return hub_to_rotating(h.v, psi) + hub_to_rotating(h.w, psi).cross(X) + hub_to_rotating(h.theta, psi).cross(free);
+}
+
 struct InstantState {
   double psi = 0.0;      // blade azimuth [rad]
   Eigen::VectorXd eta;   // modal coordinates
@@ -123,8 +148,9 @@ struct InstantState {
   Controls c;
   /// Where the section coefficients come from (null: the static tables, quasi-steady).
   const CoefficientSource* coefficients = nullptr;
-  /// The hub's motion in a manoeuvre (null: the shaft turns steadily about a fixed axis).
-  const HubMotion* motion = nullptr;
+  /// The hub's motion in a manoeuvre or on a vibrating airframe (none: the shaft turns steadily about
+  /// a fixed axis).
+  std::optional<HubMotion> motion;
 };
 
 struct InstantResult {
@@ -134,6 +160,10 @@ struct InstantResult {
   double tip_flap = 0.0;             // out-of-plane (Z) displacement of the tip [m]
   // d/d(eta, eta', x) of Q, F and aero (when asked for); d tip_flap / d eta is at->G_tip row 2.
   Eigen::MatrixXd Q_eta, Q_deta, Q_x, F_eta, F_deta, F_x, A_eta, A_deta, A_x;
+  // With a hub motion the air sees (HubMotion::aero), d/d(v, w, theta) of Q, F and aero, rotating-frame
+  // components of the hub's velocity, angular velocity and rotation (9 columns; the aerodynamic part
+  // only: the inertial part is linear in the motion and the periodic problem has it).
+  Eigen::MatrixXd Q_base, F_base, A_base;
 };
 
 InstantResult evaluate(const BladeAero& b, const InstantState& s, bool jacobian);

@@ -67,34 +67,32 @@ void section_at(const BeamSystem& sys, int e, const std::array<double, 3>& N, Ve
   A << x1, x2, x1.cross(x2);
 }
 
-}  // namespace
+/// A point load of the force summation: where it acts (arc length s [m], position x), its force [N]
+/// and its moment about x [N m].
+struct PointLoad {
+  double s;
+  Vector3d x, f, m;
+};
 
-std::vector<double> cut_positions(const BeamSystem& sys) {
-  std::vector<double> s;
-  for (const BeamElement& e : sys.elements) s.push_back(sys.nodes[e.nodes[0]].s);
-  return s;
-}
-
-BladeLoads blade_loads(const BladeAero& b, const InstantState& st, const Eigen::VectorXd& eta2,
-                       const std::vector<StationLoads>& aero, std::span<const double> at) {
-  const BeamSystem& sys = *b.sys;
-  const ModalModel& m = *b.modal;
+/// The blade's motion at an instant: the DOF vector, its rate and acceleration in time.
+struct DofMotion {
+  Eigen::VectorXd q, qd, qdd;
+};
+DofMotion dof_motion(const ModalModel& m, const InstantState& st, const Eigen::VectorXd& eta2) {
   const double W = m.omega;
   const double dth = control_pitch(st.c, st.psi) - m.collective;
   const double dth1 = -st.c.theta1c * std::sin(st.psi) + st.c.theta1s * std::cos(st.psi);
   const double dth2 = -st.c.theta1c * std::cos(st.psi) - st.c.theta1s * std::sin(st.psi);
-  const Eigen::VectorXd q = m.steady.q + m.Psi * dth + m.Phi * st.eta;
-  const Eigen::VectorXd qd = W * (m.Psi * dth1 + m.Phi * st.deta);
-  const Eigen::VectorXd qdd = W * W * (m.Psi * dth2 + m.Phi * eta2);
-  const FrameMotion fm = frame_motion(W, st.motion, st.psi);
+  return {m.steady.q + m.Psi * dth + m.Phi * st.eta, W * (m.Psi * dth1 + m.Phi * st.deta), W * W * (m.Psi * dth2 + m.Phi * eta2)};
+}
 
-  // Point loads (position, force, moment about the position) with their arc length.
-  struct PointLoad {
-    double s;
-    Vector3d x, f, m;
-  };
+/// The inertial (d'Alembert) loads and the weight of every mass point and lumped body.
+std::vector<PointLoad> inertial_points(const BladeAero& b, const InstantState& st, const DofMotion& dm) {
+  const BeamSystem& sys = *b.sys;
+  const Eigen::VectorXd &q = dm.q, &qd = dm.qd, &qdd = dm.qdd;
+  const FrameMotion fm = frame_motion(b.modal->omega, st.motion, st.psi);
   std::vector<PointLoad> pts;
-  pts.reserve(sys.mass_points.size() + aero.size() + 1);
+  pts.reserve(sys.mass_points.size() + b.stations->size() + 1);
   // The weight of each mass point: m g at the axis point and S x g about it (S = R S0, the turned
   // first moment of the section).
   const Vector3d g = gravity_rotating(b.gravity, st.c.shaft, st.psi);
@@ -136,6 +134,34 @@ BladeLoads blade_loads(const BladeAero& b, const InstantState& st, const Eigen::
     // first node of each element); a lump at a hinge's outboard half is outboard of the hinge cut.
     pts.push_back({n.s + 1e-9 * sys.length, ps.x, f, mm});
   }
+  return pts;
+}
+
+}  // namespace
+
+Vector6d inertial_root_load(const BladeAero& b, const InstantState& st, const Eigen::VectorXd& eta2) {
+  Vector6d root = Vector6d::Zero();
+  for (const PointLoad& p : inertial_points(b, st, dof_motion(*b.modal, st, eta2))) {
+    root.head<3>() += p.f;
+    root.tail<3>() += p.x.cross(p.f) + p.m;
+  }
+  return root;
+}
+
+std::vector<double> cut_positions(const BeamSystem& sys) {
+  std::vector<double> s;
+  for (const BeamElement& e : sys.elements) s.push_back(sys.nodes[e.nodes[0]].s);
+  return s;
+}
+
+BladeLoads blade_loads(const BladeAero& b, const InstantState& st, const Eigen::VectorXd& eta2,
+                       const std::vector<StationLoads>& aero, std::span<const double> at) {
+  const BeamSystem& sys = *b.sys;
+  const ModalModel& m = *b.modal;
+  const double dth = control_pitch(st.c, st.psi) - m.collective;
+  const DofMotion dm = dof_motion(m, st, eta2);
+  const Eigen::VectorXd& q = dm.q;
+  std::vector<PointLoad> pts = inertial_points(b, st, dm);
   const std::vector<AeroStation>& stations = *b.stations;
   for (std::size_t i = 0; i < stations.size(); ++i) {
     const AeroStation& a = stations[i];

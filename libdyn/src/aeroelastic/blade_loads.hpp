@@ -32,4 +32,9 @@ std::vector<double> cut_positions(const BeamSystem& sys);
 BladeLoads blade_loads(const BladeAero& b, const InstantState& s, const Eigen::VectorXd& eta2,
                        const std::vector<StationLoads>& aero, std::span<const double> at = {});
 
+/// The root load (what the blade exerts on the hub, rotating frame, about the hub centre) of the
+/// inertial loads and the weight alone: blade_loads(...).root less the aerodynamic part, which
+/// InstantResult::aero carries (the harmonic balance's hub loads on a coupled airframe).
+Vector6d inertial_root_load(const BladeAero& b, const InstantState& s, const Eigen::VectorXd& eta2);
+
 }  // namespace cbm::dyn::detail

@@ -6,6 +6,8 @@
 #include <Eigen/LU>
 #include <fmt/format.h>
 
+#include "blade_loads.hpp"
+#include "cbm/aero/hub_loads.hpp"
 #include "cbm/error.hpp"
 
 namespace cbm::dyn::detail {
@@ -36,6 +38,16 @@ std::vector<int> inflow_harmonics(const PeriodicOptions& o, int blades, const In
   const int top = o.axisymmetric ? inflow_order(m) : o.harmonics;
   const int step = dissimilar ? 1 : blades;
   for (int k = step; k <= top; k += step) h.push_back(k);
+  return h;
+}
+
+/// Harmonics of a coupled airframe: those of the hub loads (0, N, 2N, ... <= H; every one with
+/// dissimilar blades; the mean, held at zero, keeps the basis's layout).
+std::vector<int> airframe_harmonics(const PeriodicOptions& o, int blades, bool dissimilar) {
+  std::vector<int> h{0};
+  if (o.axisymmetric) return h;
+  const int step = dissimilar ? 1 : blades;
+  for (int k = step; k <= o.harmonics; k += step) h.push_back(k);
   return h;
 }
 
@@ -111,6 +123,7 @@ Eigen::VectorXd JacobianLU::solve(const Eigen::VectorXd& r) const {
 struct PeriodicProblem::Evaluation {
   std::vector<std::vector<InstantResult>> at;  // per solved blade and time point
   std::vector<Eigen::VectorXd> tau;            // inflow forcing of all blades at each point
+  std::vector<Vector6d> hub;                   // coupled airframe: all blades' hub loads at each point, hub frame
   Eigen::Matrix<double, kMeans, 1> means = Eigen::Matrix<double, kMeans, 1>::Zero();
 };
 
@@ -124,7 +137,8 @@ PeriodicProblem::PeriodicProblem(std::vector<BladeAero> blades, int N, const Tri
       opt_(o),
       basis_(structure_harmonics(o), samples_of(o, N, *blade_.front().inflow, blade_.size() > 1)),
       xbasis_(inflow_harmonics(o, N, *blade_.front().inflow, blade_.size() > 1),
-              samples_of(o, N, *blade_.front().inflow, blade_.size() > 1)) {
+              samples_of(o, N, *blade_.front().inflow, blade_.size() > 1)),
+      qbasis_(airframe_harmonics(o, N, blade_.size() > 1), samples_of(o, N, *blade_.front().inflow, blade_.size() > 1)) {
   if (N < 1) throw InputError("", "blades", "need at least one blade");
   if (blade_.size() != 1 && static_cast<int>(blade_.size()) != N)
     throw InputError("", "blades", fmt::format("{} blade models for {} blades (one, or one each)", blade_.size(), N));
@@ -152,6 +166,61 @@ int PeriodicProblem::grid_points(const PeriodicOptions& o, int blades, const Inf
   return samples_of(o, blades, inflow, dissimilar);
 }
 
+void PeriodicProblem::set_airframe(AirframeCoupling a) {
+  const auto nq = a.omega.size();
+  if (a.zeta.size() != nq || a.hub.cols() != nq)
+    throw InputError("", "airframe", "frequencies, damping and hub shapes differ in number");
+  const double W = blade_.front().modal->omega, R = blade_.front().env.radius;
+  const double lowest = qbasis_.harmonics().size() > 1 ? qbasis_.harmonics()[1] * W : W;
+  air_scale_.resize(nq);
+  air_mean_stiffness_.resize(nq);
+  for (Eigen::Index i = 0; i < nq; ++i) {
+    air_scale_(i) = std::max(a.hub.col(i).head<3>().norm() / R + a.hub.col(i).tail<3>().norm(), 1e-12);
+    air_mean_stiffness_(i) = std::max(a.omega(i) * a.omega(i), lowest * lowest);
+  }
+  na_ = static_cast<int>(nq) * qbasis_.size();
+  air_ = std::move(a);
+}
+
+HubMotion PeriodicProblem::hub_motion(const PeriodicSolution& s, const Eigen::RowVectorXd& B, const Eigen::RowVectorXd& B1,
+                                      const Eigen::RowVectorXd& B2) const {
+  const AirframeCoupling& a = *air_;
+  const double W = blade_.front().modal->omega;
+  const Eigen::VectorXd q = s.A * B.transpose(), dq = s.A * B1.transpose(), ddq = s.A * B2.transpose();
+  const Vector6d u = a.hub * q, du = W * (a.hub * dq), ddu = W * W * (a.hub * ddq);
+  HubMotion m;
+  m.a = ddu.head<3>();
+  m.v = du.head<3>();
+  m.w = du.tail<3>();
+  m.dw = ddu.tail<3>();
+  m.theta = u.tail<3>();
+  m.aero = a.aerodynamics;
+  return m;
+}
+
+namespace {
+/// Basis rows at any psi: the functions and their first and second derivatives in psi.
+void basis_rows(const FourierBasis& f, double psi, Eigen::RowVectorXd& B, Eigen::RowVectorXd& B1, Eigen::RowVectorXd& B2) {
+  B = f.basis_at(psi);
+  B1 = Eigen::RowVectorXd::Zero(B.size());
+  B2 = Eigen::RowVectorXd::Zero(B.size());
+  for (int i = 1; i < B.size(); i += 2) {
+    const double k = f.harmonic_of(i);
+    B1(i) = -k * B(i + 1);  // (cos k psi)' = -k sin k psi
+    B1(i + 1) = k * B(i);   // (sin k psi)' = k cos k psi
+    B2(i) = -k * k * B(i);
+    B2(i + 1) = -k * k * B(i + 1);
+  }
+}
+}  // namespace
+
+HubMotion PeriodicProblem::hub_motion(const PeriodicSolution& s, double psi) const {
+  if (!air_) return {};
+  Eigen::RowVectorXd B, B1, B2;
+  basis_rows(qbasis_, psi, B, B1, B2);
+  return hub_motion(s, B, B1, B2);
+}
+
 std::vector<int> PeriodicProblem::unknown_controls() const {
   if (trim_.collective_only) return {0};
   switch (trim_.type) {
@@ -170,6 +239,7 @@ PeriodicSolution PeriodicProblem::initial(const Controls& c, double ct_guess) co
   s.X = Eigen::MatrixXd::Zero(nx_, xbasis_.size());
   s.c = c;
   if (nx_ > 0) s.X.col(0) = blade_.front().inflow->initial_state(ct_guess, rotor_flow(blade_.front().env, c.shaft));
+  if (air_) s.A = Eigen::MatrixXd::Zero(air_->omega.size(), qbasis_.size());
   return s;
 }
 
@@ -181,6 +251,7 @@ InstantState PeriodicProblem::instant(const PeriodicSolution& s, int j, int b) c
   st.deta = E * basis_.S1().row(j).transpose();
   st.x = s.X * xbasis_.S().row(j).transpose();
   st.c = blade_controls(s.c, blade(b));
+  if (air_) st.motion = hub_motion(s, qbasis_.S().row(j), qbasis_.S1().row(j), qbasis_.S2().row(j));
   if (!sources_.empty()) st.coefficients = &sources_[static_cast<std::size_t>((dissimilar() ? b : 0) * basis_.samples() + j)];
   return st;
 }
@@ -196,18 +267,14 @@ void PeriodicProblem::set_coefficient_increments(std::vector<std::vector<Airfoil
 InstantState PeriodicProblem::instant_at(const PeriodicSolution& s, double psi, int b) const {
   InstantState st;
   st.psi = psi + 2.0 * std::numbers::pi * b / blades_;
-  const Eigen::RowVectorXd B = basis_.basis_at(psi);
-  Eigen::RowVectorXd B1 = Eigen::RowVectorXd::Zero(B.size());
-  for (int i = 1; i < B.size(); i += 2) {
-    const double k = basis_.harmonic_of(i);
-    B1(i) = -k * B(i + 1);  // (cos k psi)' = -k sin k psi
-    B1(i + 1) = k * B(i);   // (sin k psi)' = k cos k psi
-  }
+  Eigen::RowVectorXd B, B1, B2;
+  basis_rows(basis_, psi, B, B1, B2);
   const Eigen::MatrixXd& E = modal(s, b);
   st.eta = E * B.transpose();
   st.deta = E * B1.transpose();
   st.x = s.X * xbasis_.basis_at(psi).transpose();
   st.c = blade_controls(s.c, blade(b));
+  if (air_) st.motion = hub_motion(s, psi);
   return st;
 }
 
@@ -215,9 +282,23 @@ PeriodicProblem::Evaluation PeriodicProblem::evaluate(const PeriodicSolution& s,
   Evaluation ev;
   const int nt = basis_.samples(), B = solved();
   ev.at.assign(static_cast<std::size_t>(B), std::vector<InstantResult>(static_cast<std::size_t>(nt)));
+  if (air_) ev.hub.assign(static_cast<std::size_t>(nt), Vector6d::Zero());
   for (int b = 0; b < B; ++b)
-    for (int j = 0; j < nt; ++j)
-      ev.at[static_cast<std::size_t>(b)][static_cast<std::size_t>(j)] = detail::evaluate(blade(b), instant(s, j, b), jacobian);
+    for (int j = 0; j < nt; ++j) {
+      const InstantState st = instant(s, j, b);
+      InstantResult& r = ev.at[static_cast<std::size_t>(b)][static_cast<std::size_t>(j)];
+      r = detail::evaluate(blade(b), st, jacobian);
+      if (!air_) continue;
+      // The hub loads by force summation: the aerodynamic resultant and the inertial loads (with the
+      // hub's own motion). Identical blades: blade k at psi_j + 2 pi k / N is blade 0 at j + k nt / N.
+      const Vector6d root = r.aero + inertial_root_load(blade(b), st, modal(s, b) * basis_.S2().row(j).transpose());
+      if (dissimilar()) {
+        ev.hub[static_cast<std::size_t>(j)] += aero::to_hub_frame(root, st.psi);
+      } else {
+        for (int k = 0; k < blades_; ++k)
+          ev.hub[static_cast<std::size_t>((j + nt - k * nt / blades_) % nt)] += aero::to_hub_frame(root, st.psi);
+      }
+    }
   // Forcing of all blades at each time point. Identical blades: blade k at psi_j + 2 pi k / N is blade
   // 0 at grid point j + k nt / N.
   ev.tau.assign(static_cast<std::size_t>(nt), Eigen::VectorXd::Zero(nx_));
@@ -280,7 +361,30 @@ Eigen::VectorXd trim_residual(const TrimProblem& t, const Eigen::Matrix<double, 
   return r;
 }
 
+/// One blade's rotating-frame loads at azimuth psi -> hub frame, as a matrix (aero::to_hub_frame).
+Eigen::Matrix<double, 6, 6> hub_rotation(double psi) {
+  Eigen::Matrix<double, 6, 6> H;
+  for (int k = 0; k < 6; ++k) H.col(k) = aero::to_hub_frame(Vector6d::Unit(k), psi);
+  return H;
+}
+
 }  // namespace
+
+Eigen::MatrixXd PeriodicProblem::trim_sensitivity(const PeriodicSolution& s, const Evaluation& ev) const {
+  const BladeAero& b0 = blade_.front();
+  auto trim_of = [&](const Eigen::Matrix<double, kMeans, 1>& mv) {
+    return trim_residual(trim_, mv, s.c, b0.thrust_scale, b0.env.radius, b0.env.density, flight_speed(b0.env, s.c.shaft));
+  };
+  const Eigen::VectorXd t0 = trim_of(ev.means);
+  Eigen::MatrixXd dt(t0.size(), kMeans);
+  for (int k = 0; k < kMeans; ++k) {
+    Eigen::Matrix<double, kMeans, 1> mp = ev.means;
+    const double hstep = 1e-7 * std::max({1.0, std::abs(mp(k)), b0.thrust_scale * 1e-6});
+    mp(k) += hstep;
+    dt.col(k) = (trim_of(mp) - t0) / hstep;
+  }
+  return dt;
+}
 
 Eigen::VectorXd PeriodicProblem::residual(const PeriodicSolution& s, const Evaluation& ev) const {
   const int NX = xbasis_.size(), nt = basis_.samples();
@@ -288,7 +392,7 @@ Eigen::VectorXd PeriodicProblem::residual(const PeriodicSolution& s, const Evalu
   const Eigen::MatrixXd D2t = (D * D).transpose();
   const Eigen::VectorXd Rt = trim_residual(trim_, ev.means, s.c, blade_.front().thrust_scale, blade_.front().env.radius,
                                            blade_.front().env.density, flight_speed(blade_.front().env, s.c.shaft));
-  Eigen::VectorXd out(ns_ + nx_ * NX + Rt.size());
+  Eigen::VectorXd out(ns_ + nx_ * NX + na_ + Rt.size());
   for (int b = 0; b < solved(); ++b) {
     const ModalModel& m = *blade(b).modal;
     const int n = n_[static_cast<std::size_t>(b)];
@@ -314,6 +418,20 @@ Eigen::VectorXd PeriodicProblem::residual(const PeriodicSolution& s, const Evalu
     Rx = rt * xbasis_.P().transpose();
   }
   out.segment(ns_, Rx.size()) = Eigen::Map<const Eigen::VectorXd>(Rx.data(), Rx.size());
+  if (air_) {
+    // The airframe's modal equations q'' + 2 zeta omega q' + omega^2 q = Phi' F_hub(t) in time
+    // t = psi / Omega, projected on its harmonics; the mean rows hold the mean at zero.
+    const AirframeCoupling& a = *air_;
+    const double W = blade_.front().modal->omega;
+    const Eigen::MatrixXd Dq = qbasis_.D();
+    Eigen::MatrixXd F(6, nt);
+    for (int j = 0; j < nt; ++j) F.col(j) = ev.hub[static_cast<std::size_t>(j)];
+    Eigen::MatrixXd Ra = W * W * s.A * (Dq * Dq).transpose() +
+                         W * (2.0 * a.zeta.cwiseProduct(a.omega)).asDiagonal() * s.A * Dq.transpose() +
+                         a.omega.cwiseAbs2().asDiagonal() * s.A - a.hub.transpose() * F * qbasis_.P().transpose();
+    Ra.col(0) = air_mean_stiffness_.cwiseProduct(s.A.col(0));
+    out.segment(ns_ + Rx.size(), na_) = Eigen::Map<const Eigen::VectorXd>(Ra.data(), Ra.size());
+  }
   out.tail(Rt.size()) = Rt;
   return out;
 }
@@ -323,7 +441,7 @@ Eigen::VectorXd PeriodicProblem::residual(const PeriodicSolution& s) const { ret
 Eigen::VectorXd PeriodicProblem::weights() const {
   const int NH = basis_.size(), NX = xbasis_.size();
   const int nu = static_cast<int>(unknown_controls().size());
-  Eigen::VectorXd w(ns_ + nx_ * NX + nu);
+  Eigen::VectorXd w(ns_ + nx_ * NX + na_ + nu);
   for (int b = 0; b < solved(); ++b) {
     const ModalModel& m = *blade(b).modal;
     const auto bb = static_cast<std::size_t>(b);
@@ -332,6 +450,11 @@ Eigen::VectorXd PeriodicProblem::weights() const {
       for (int i = 0; i < n_[bb]; ++i) w(offset_[bb] + i + n_[bb] * h) = mode_scale_[bb](i) / std::max(m.lambda(i), floor);
   }
   w.segment(ns_, nx_ * NX).setOnes();
+  // Airframe: the modal force as the hub displacement it would give at the lowest harmonic (or the
+  // mode's frequency, when higher), over R.
+  for (int h = 0; h < (air_ ? qbasis_.size() : 0); ++h)
+    for (Eigen::Index i = 0; i < air_->omega.size(); ++i)
+      w(ns_ + nx_ * NX + i + air_->omega.size() * h) = air_scale_(i) / air_mean_stiffness_(i);
   w.tail(nu).setOnes();
   return w;
 }
@@ -342,9 +465,10 @@ void PeriodicProblem::apply(PeriodicSolution& s, const Eigen::VectorXd& dz, doub
     modal(s, b) += a * Eigen::Map<const Eigen::MatrixXd>(dz.data() + offset_[static_cast<std::size_t>(b)],
                                                          n_[static_cast<std::size_t>(b)], NH);
   s.X += a * Eigen::Map<const Eigen::MatrixXd>(dz.data() + ns_, nx_, NX);
+  if (air_) s.A += a * Eigen::Map<const Eigen::MatrixXd>(dz.data() + ns_ + nx_ * NX, s.A.rows(), s.A.cols());
   const std::vector<int> u = unknown_controls();
   for (std::size_t k = 0; k < u.size(); ++k) {
-    const double d = a * dz(ns_ + nx_ * NX + static_cast<Eigen::Index>(k));
+    const double d = a * dz(ns_ + nx_ * NX + na_ + static_cast<Eigen::Index>(k));
     switch (u[k]) {
       case 0: s.c.theta0 += d; break;
       case 1: s.c.theta1c += d; break;
@@ -362,7 +486,11 @@ double PeriodicProblem::step_norm(const Eigen::VectorXd& dz) const {
     for (int h = 0; h < NH; ++h)
       for (int i = 0; i < n_[bb]; ++i) out = std::max(out, std::abs(dz(offset_[bb] + i + n_[bb] * h)) * mode_scale_[bb](i));
   }
-  for (Eigen::Index k = ns_; k < dz.size(); ++k) out = std::max(out, std::abs(dz(k)));
+  const Eigen::Index aq = ns_ + nx_ * xbasis_.size();
+  for (Eigen::Index k = ns_; k < dz.size(); ++k) {
+    const bool air = k >= aq && k < aq + na_;
+    out = std::max(out, std::abs(dz(k)) * (air ? air_scale_((k - aq) % air_scale_.size()) : 1.0));
+  }
   return out;
 }
 
@@ -370,7 +498,7 @@ Eigen::MatrixXd PeriodicProblem::jacobian(const PeriodicSolution& s, const Evalu
   const int NH = basis_.size(), NX = xbasis_.size(), nt = basis_.samples(), B = solved();
   const std::vector<int> u = unknown_controls();
   const int nu = static_cast<int>(u.size());
-  const int nxs = nx_ * NX, nz = ns_ + nxs + nu;
+  const int nxs = nx_ * NX, nz = ns_ + nxs + na_ + nu, ctl = ns_ + nxs + na_;
   const Eigen::MatrixXd& S = basis_.S();
   const Eigen::MatrixXd& S1 = basis_.S1();
   const Eigen::MatrixXd& P = basis_.P();
@@ -472,19 +600,9 @@ Eigen::MatrixXd PeriodicProblem::jacobian(const PeriodicSolution& s, const Evalu
   }
   if (nu > 0) {
     // Trim rows: the trim residual is a function of the means (and the controls).
-    auto trim_of = [&](const Eigen::Matrix<double, kMeans, 1>& mv) {
-      return trim_residual(trim_, mv, s.c, b0.thrust_scale, b0.env.radius, b0.env.density, flight_speed(b0.env, s.c.shaft));
-    };
-    const Eigen::VectorXd t0 = trim_of(ev.means);
-    Eigen::MatrixXd dt(nu, kMeans);
-    for (int k = 0; k < kMeans; ++k) {
-      Eigen::Matrix<double, kMeans, 1> mp = ev.means;
-      const double hstep = 1e-7 * std::max({1.0, std::abs(mp(k)), b0.thrust_scale * 1e-6});
-      mp(k) += hstep;
-      dt.col(k) = (trim_of(mp) - t0) / hstep;
-    }
-    J.block(ns_ + nxs, 0, nu, ns_) = dt * ME;
-    if (nxs) J.block(ns_ + nxs, ns_, nu, nxs) = dt * MX;
+    const Eigen::MatrixXd dt = trim_sensitivity(s, ev);
+    J.block(ctl, 0, nu, ns_) = dt * ME;
+    if (nxs) J.block(ctl, ns_, nu, nxs) = dt * MX;
     // Controls: differences of the whole residual.
     for (int k = 0; k < nu; ++k) {
       PeriodicSolution sp = s;
@@ -495,10 +613,207 @@ Eigen::MatrixXd PeriodicProblem::jacobian(const PeriodicSolution& s, const Evalu
         case 2: sp.c.theta1s += hstep; break;
         default: sp.c.shaft += hstep; break;
       }
-      J.col(ns_ + nxs + k) = (residual(sp) - R) / hstep;
+      J.col(ctl + k) = (residual(sp) - R) / hstep;
     }
   }
+  if (air_) airframe_jacobian(s, ev, J);
   return J;
+}
+
+PeriodicProblem::RootDerivatives PeriodicProblem::root_derivatives(const PeriodicSolution& s, int b) const {
+  // About the blade's mean state (its coning and mean lag, which turn its inertial loads into hub
+  // moments; the linearisation point of the first solution is the blade in vacuo), at psi = 0 on a
+  // fixed hub: one-sided differences.
+  const BladeAero& ba = blade(b);
+  const int n = n_[static_cast<std::size_t>(b)];
+  InstantState st;
+  st.eta = modal(s, b).col(0);
+  st.deta = Eigen::VectorXd::Zero(n);
+  st.x = Eigen::VectorXd::Zero(nx_);
+  st.c = blade_controls(s.c, ba);
+  const Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
+  const Vector6d r0 = inertial_root_load(ba, st, z);
+  RootDerivatives d{Eigen::MatrixXd(6, n), Eigen::MatrixXd(6, n), Eigen::MatrixXd(6, n)};
+  for (int k = 0; k < n; ++k) {
+    const double h = 1e-6 / std::max(mode_scale_[static_cast<std::size_t>(b)](k), 1e-12);
+    InstantState sp = st;
+    sp.eta(k) += h;
+    d.eta.col(k) = (inertial_root_load(ba, sp, z) - r0) / h;
+    sp = st;
+    sp.deta(k) += h;
+    d.deta.col(k) = (inertial_root_load(ba, sp, z) - r0) / h;
+    Eigen::VectorXd e2 = z;
+    e2(k) += h;
+    d.eta2.col(k) = (inertial_root_load(ba, st, e2) - r0) / h;
+  }
+  return d;
+}
+
+PeriodicProblem::MotionDerivatives PeriodicProblem::motion_derivatives(const PeriodicSolution& s, int j, int b) const {
+  // Central differences for the modal force (quadratic in w: about this instant's rates), one-sided
+  // for the root load (9 force summations), each in the hub-frame increment whose rotating components
+  // at the blade's azimuth are a unit vector.
+  const BladeAero& ba = blade(b);
+  const ModalModel& m = *ba.modal;
+  const InstantState st = instant(s, j, b);
+  const HubMotion h0 = *st.motion;
+  const Eigen::VectorXd e2 = modal(s, b) * basis_.S2().row(j).transpose();
+  auto modal_inertia = [&](const HubMotion& hm) -> Eigen::VectorXd {
+    const FrameMotion fm = frame_motion(m.omega, std::optional<HubMotion>(hm), st.psi);
+    const Matrix3d A = motion_field_matrix(m.omega, fm);
+    Eigen::Matrix<double, 9, 1> a9;
+    for (int p = 0; p < 3; ++p)
+      for (int q = 0; q < 3; ++q) a9(3 * p + q) = A(p, q);
+    return -(m.gravity_modal * fm.a + m.field_modal * a9);
+  };
+  auto root = [&](const HubMotion& hm) -> Vector6d {
+    InstantState sp = st;
+    sp.motion = hm;
+    return inertial_root_load(ba, sp, e2);
+  };
+  const Vector6d r0 = root(h0);
+  const int n = m.size();
+  MotionDerivatives d;
+  for (Eigen::MatrixXd* M : {&d.Q_a, &d.Q_w, &d.Q_dw}) M->resize(n, 3);
+  for (Eigen::MatrixXd* M : {&d.R_a, &d.R_w, &d.R_dw}) M->resize(6, 3);
+  const double ha = 1e-3 * m.omega * m.omega * ba.env.radius, hw = 1e-3 * m.omega, hd = hw * m.omega;
+  for (int k = 0; k < 3; ++k) {
+    const Vector3d ek = rotating_to_hub(Vector3d::Unit(k), st.psi);
+    auto column = [&](Vector3d HubMotion::*field, double h, Eigen::MatrixXd& Q, Eigen::MatrixXd& R) {
+      HubMotion p = h0, q = h0;
+      p.*field += h * ek, q.*field -= h * ek;
+      Q.col(k) = (modal_inertia(p) - modal_inertia(q)) / (2 * h);
+      const double hr = 1e-3 * h;  // small: the root load's dependence on w is quadratic too
+      p = h0, p.*field += hr * ek;
+      R.col(k) = (root(p) - r0) / hr;
+    };
+    column(&HubMotion::a, ha, d.Q_a, d.R_a);
+    column(&HubMotion::w, hw, d.Q_w, d.R_w);
+    column(&HubMotion::dw, hd, d.Q_dw, d.R_dw);
+  }
+  return d;
+}
+
+void PeriodicProblem::airframe_rows(const PeriodicSolution& s, const Evaluation& ev, Eigen::MatrixXd& J) const {
+  const AirframeCoupling& a = *air_;
+  const int nq = static_cast<int>(a.omega.size()), NQ = qbasis_.size(), NH = basis_.size(), NX = xbasis_.size();
+  const int nt = basis_.samples(), aq = ns_ + nx_ * NX;
+  // Identical blades: blade 0 stands for all N (the airframe's harmonics are multiples of N).
+  const double copies = dissimilar() ? 1.0 : blades_;
+  const Eigen::MatrixXd& Pq = qbasis_.P();
+  const Eigen::MatrixXd& S = basis_.S();
+  const Eigen::MatrixXd& S1 = basis_.S1();
+  const Eigen::MatrixXd& S2 = basis_.S2();
+  const Eigen::MatrixXd& Sx = xbasis_.S();
+  for (int b = 0; b < solved(); ++b) {
+    const auto bb = static_cast<std::size_t>(b);
+    const int n = n_[bb], o = offset_[bb];
+    const RootDerivatives rd = root_derivatives(s, b);
+    for (int j = 0; j < nt; ++j) {
+      const InstantResult& r = ev.at[bb][static_cast<std::size_t>(j)];
+      const Eigen::MatrixXd G = copies * a.hub.transpose() * hub_rotation(basis_.psi(j) + 2.0 * std::numbers::pi * b / blades_);
+      const Eigen::MatrixXd Ge = G * (r.A_eta + rd.eta), Gd = G * (r.A_deta + rd.deta), G2 = G * rd.eta2;
+      const Eigen::MatrixXd Gx = G * r.A_x;
+      for (int h = 1; h < NQ; ++h) {  // the mean rows hold the means only
+        const double w = Pq(h, j);
+        if (w == 0.0) continue;
+        for (int g = 0; g < NH; ++g) {
+          const double c0 = w * S(j, g), c1 = w * S1(j, g), c2 = w * S2(j, g);
+          if (c0 != 0.0 || c1 != 0.0 || c2 != 0.0) J.block(aq + nq * h, o + n * g, nq, n) -= c0 * Ge + c1 * Gd + c2 * G2;
+        }
+        for (int g = 0; g < NX && nx_ > 0; ++g)
+          if (Sx(j, g) != 0.0) J.block(aq + nq * h, ns_ + nx_ * g, nq, nx_) -= w * Sx(j, g) * Gx;
+      }
+    }
+  }
+}
+
+void PeriodicProblem::airframe_columns(const PeriodicSolution& s, const Evaluation& ev, Eigen::MatrixXd& J) const {
+  const AirframeCoupling& a = *air_;
+  const int nq = static_cast<int>(a.omega.size()), NQ = qbasis_.size(), NH = basis_.size(), NX = xbasis_.size();
+  const int nt = basis_.samples(), aq = ns_ + nx_ * NX;
+  const double copies = dissimilar() ? 1.0 : blades_;
+  const double W = blade_.front().modal->omega;
+  const Eigen::MatrixXd& Pq = qbasis_.P();
+  const Eigen::MatrixXd& Sq = qbasis_.S();
+  const Eigen::MatrixXd& Sq1 = qbasis_.S1();
+  const Eigen::MatrixXd& Sq2 = qbasis_.S2();
+  const Eigen::MatrixXd& P = basis_.P();
+  const Eigen::MatrixXd& Px = xbasis_.P();
+  const int nu = static_cast<int>(unknown_controls().size());
+  Eigen::MatrixXd Mq = Eigen::MatrixXd::Zero(kMeans, na_);  // rotor means in the airframe unknowns
+  for (int b = 0; b < solved(); ++b) {
+    const auto bb = static_cast<std::size_t>(b);
+    const int n = n_[bb], o = offset_[bb];
+    for (int j = 0; j < nt; ++j) {
+      const InstantResult& r = ev.at[bb][static_cast<std::size_t>(j)];
+      const double psi = basis_.psi(j) + 2.0 * std::numbers::pi * b / blades_;
+      Eigen::MatrixXd T(3, nq), Rr(3, nq);  // rotating components of the hub shapes
+      for (int i = 0; i < nq; ++i) {
+        T.col(i) = hub_to_rotating(a.hub.col(i).head<3>(), psi);
+        Rr.col(i) = hub_to_rotating(a.hub.col(i).tail<3>(), psi);
+      }
+      // A quantity's derivatives in (q'', q', q) of every mode from its derivatives in the motion's
+      // rotating components: a = W^2 T q'', w = W Rr q', dw = W^2 Rr q'', and the air's (v = W T q',
+      // w, theta = Rr q) when it sees the motion.
+      struct ByRate {
+        Eigen::MatrixXd d2, d1, d0;
+      };
+      auto chain = [&](const Eigen::MatrixXd& Xa, const Eigen::MatrixXd& Xw, const Eigen::MatrixXd& Xdw,
+                       const Eigen::MatrixXd& Xb) {
+        ByRate c{W * W * (Xa * T + Xdw * Rr), W * (Xw * Rr), Eigen::MatrixXd::Zero(Xa.rows(), nq)};
+        if (Xb.size() > 0) {
+          c.d1 += W * (Xb.leftCols<3>() * T + Xb.middleCols<3>(3) * Rr);
+          c.d0 += Xb.rightCols<3>() * Rr;
+        }
+        return c;
+      };
+      const MotionDerivatives md = motion_derivatives(s, j, b);
+      const Eigen::MatrixXd zx = Eigen::MatrixXd::Zero(nx_, 3), z6 = Eigen::MatrixXd::Zero(6, 3);
+      const ByRate Q = chain(md.Q_a, md.Q_w, md.Q_dw, r.Q_base);
+      const ByRate F = chain(zx, zx, zx, r.F_base);
+      const ByRate A = chain(z6, z6, z6, r.A_base);  // the aerodynamic resultant
+      ByRate Rt = chain(md.R_a, md.R_w, md.R_dw, Eigen::MatrixXd());
+      Rt.d2 += A.d2, Rt.d1 += A.d1, Rt.d0 += A.d0;  // the whole root load
+      const Eigen::Matrix<double, 6, 6> H = hub_rotation(psi);
+      const Eigen::MatrixXd G = copies * a.hub.transpose() * H;
+      Eigen::Matrix<double, kMeans, 6> Tm = Eigen::Matrix<double, kMeans, 6>::Zero();
+      Tm.topRows<6>() = (copies / nt) * H;  // the rotor means as evaluate() sums them
+      for (int g = 1; g < NQ; ++g) {        // the means (g = 0) are held at zero
+        const double c2 = Sq2(j, g), c1 = Sq1(j, g), c0 = Sq(j, g);
+        if (c2 == 0.0 && c1 == 0.0 && c0 == 0.0) continue;
+        const int col = aq + nq * g;
+        for (int h = 0; h < NH; ++h)
+          if (P(h, j) != 0.0) J.block(o + n * h, col, n, nq) -= P(h, j) * (c2 * Q.d2 + c1 * Q.d1 + c0 * Q.d0);
+        for (int hx = 0; hx < NX && nx_ > 0; ++hx)
+          if (Px(hx, j) != 0.0) J.block(ns_ + nx_ * hx, col, nx_, nq) -= copies * Px(hx, j) * (c2 * F.d2 + c1 * F.d1 + c0 * F.d0);
+        const Eigen::MatrixXd dG = G * (c2 * Rt.d2 + c1 * Rt.d1 + c0 * Rt.d0);
+        for (int h = 1; h < NQ; ++h)
+          if (Pq(h, j) != 0.0) J.block(aq + nq * h, col, nq, nq) -= Pq(h, j) * dG;
+        if (nu > 0) Mq.middleCols(nq * g, nq) += Tm * (c2 * A.d2 + c1 * A.d1 + c0 * A.d0);
+      }
+    }
+  }
+  if (nu > 0) J.block(aq + na_, aq, nu, na_) = trim_sensitivity(s, ev) * Mq;
+}
+
+void PeriodicProblem::airframe_jacobian(const PeriodicSolution& s, const Evaluation& ev, Eigen::MatrixXd& J) const {
+  airframe_rows(s, ev, J);
+  airframe_columns(s, ev, J);
+  // The airframe's own modal equations, and the means' rows.
+  const AirframeCoupling& a = *air_;
+  const int nq = static_cast<int>(a.omega.size()), NQ = qbasis_.size(), aq = ns_ + nx_ * xbasis_.size();
+  const double W = blade_.front().modal->omega;
+  const Eigen::MatrixXd Dq = qbasis_.D(), Dq2 = Dq * Dq;
+  for (int i = 0; i < nq; ++i) {
+    J(aq + i, aq + i) = air_mean_stiffness_(i);
+    for (int h = 1; h < NQ; ++h)
+      for (int g = 1; g < NQ; ++g) {
+        double v = W * W * Dq2(h, g) + W * 2.0 * a.zeta(i) * a.omega(i) * Dq(h, g);
+        if (h == g) v += a.omega(i) * a.omega(i);
+        if (v != 0.0) J(aq + i + nq * h, aq + i + nq * g) += v;
+      }
+  }
 }
 
 PeriodicSolution PeriodicProblem::solve(PeriodicSolution s, bool keep_jacobian) const {
@@ -507,9 +822,10 @@ PeriodicSolution PeriodicProblem::solve(PeriodicSolution s, bool keep_jacobian) 
                static_cast<int>(s.E_rest.size()) == solved() - 1;
   for (int b = 1; sizes && b < solved(); ++b)
     sizes = modal(s, b).rows() == n_[static_cast<std::size_t>(b)] && modal(s, b).cols() == NH;
+  if (air_) sizes = sizes && s.A.rows() == air_->omega.size() && s.A.cols() == qbasis_.size();
   if (!sizes) throw InputError("", "periodic solution", "start of another problem");
   const int nu = static_cast<int>(unknown_controls().size());
-  const int nz = ns_ + nx_ * NX + nu;
+  const int nz = ns_ + nx_ * NX + na_ + nu;
   const Eigen::VectorXd w = weights();
 
   JacobianLU& lu = lu_;

@@ -16,6 +16,7 @@
 // blades at the same time point. Jacobian: exact for the linear structure and the
 // harmonic structure, station-local finite differences for the aerodynamics (blade_aero.hpp), whole-
 // residual finite differences for the controls. Newton steps are damped by a backtracking line search.
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -37,6 +38,19 @@ struct TrimProblem {
   double flap_span = 1.0;          // R - e for the tip-path-plane angles [m]
 };
 
+/// The airframe the hub sits on (`cbm flight --coupled`): its modes without the blades, mass-
+/// normalised (generalised mass 1 kg), with their shapes at the hub in the model's hub frame. Their
+/// harmonics (those the hub loads carry: N, 2N, ... for identical blades, every one otherwise) become
+/// unknowns of the periodic solution, driven by the blades' root loads (force summation); the hub's
+/// motion drives the blades as the base motion of their roots (HubMotion). The mean is held at zero:
+/// the steady hub load is the aircraft's weight and trim, not the airframe's vibration.
+struct AirframeCoupling {
+  Eigen::VectorXd omega;                         // natural frequency of each mode [rad/s]
+  Eigen::VectorXd zeta;                          // critical damping ratio [-]
+  Eigen::Matrix<double, 6, Eigen::Dynamic> hub;  // x, y, z [m], rx, ry, rz [rad] per unit coordinate
+  bool aerodynamics = true;                      // the air sees the hub's motion (HubMotion::aero)
+};
+
 struct PeriodicOptions {
   int harmonics = 10;         // H
   int samples = 0;            // azimuth points; 0: sample_count(H, N)
@@ -50,6 +64,9 @@ struct PeriodicSolution {
   /// Dissimilar blades: the modal harmonics of blades 1..N-1 (empty: identical blades).
   std::vector<Eigen::MatrixXd> E_rest;
   Eigen::MatrixXd X;  // inflow harmonics (states x coefficients)
+  /// Coupled airframe: its modal harmonics (modes x coefficients of PeriodicProblem::airframe_basis;
+  /// the mean stays 0) [kg^0.5 m]; empty: the hub is fixed.
+  Eigen::MatrixXd A;
   Controls c;
   bool converged = false;
   int iterations = 0;
@@ -92,6 +109,13 @@ class PeriodicProblem {
 
   const FourierBasis& basis() const { return basis_; }
   const FourierBasis& inflow_basis() const { return xbasis_; }
+  const FourierBasis& airframe_basis() const { return qbasis_; }
+
+  /// Puts the hub on an airframe (before initial()); its modes' shapes must have 6 rows.
+  void set_airframe(AirframeCoupling airframe);
+  bool coupled() const { return air_.has_value(); }
+  /// The hub's motion at time psi / Omega of a coupled solution (blade 0 at azimuth psi).
+  HubMotion hub_motion(const PeriodicSolution& s, double psi) const;
   int blades() const { return blades_; }
   /// True when every blade is solved (blade_differences), false when blade 0 stands for all.
   bool dissimilar() const { return blade_.size() > 1; }
@@ -141,6 +165,20 @@ class PeriodicProblem {
   Eigen::VectorXd residual(const PeriodicSolution& s) const;
   /// The Newton Jacobian at s (ev: its evaluation with the derivatives, R: its residual).
   Eigen::MatrixXd jacobian(const PeriodicSolution& s, const Evaluation& ev, const Eigen::VectorXd& R) const;
+  /// Coupled problems: the airframe's rows in the blade and inflow unknowns (airframe_rows), the
+  /// columns of its unknowns (airframe_columns) and its own modal equations.
+  void airframe_jacobian(const PeriodicSolution& s, const Evaluation& ev, Eigen::MatrixXd& J) const;
+  void airframe_rows(const PeriodicSolution& s, const Evaluation& ev, Eigen::MatrixXd& J) const;
+  void airframe_columns(const PeriodicSolution& s, const Evaluation& ev, Eigen::MatrixXd& J) const;
+  /// d(trim residual) / d(rotor means) at ev (controls x means).
+  Eigen::MatrixXd trim_sensitivity(const PeriodicSolution& s, const Evaluation& ev) const;
+  /// The inertial parts' derivatives in the hub's motion at grid point j of blade b: the modal force
+  /// (n rows) and the root load (6 rows) in the rotating components of the hub's acceleration a,
+  /// angular velocity w and its rate dw (3 columns each), at that instant's state.
+  struct MotionDerivatives {
+    Eigen::MatrixXd Q_a, Q_w, Q_dw, R_a, R_w, R_dw;
+  };
+  MotionDerivatives motion_derivatives(const PeriodicSolution& s, int j, int b) const;
   Eigen::VectorXd weights() const;  // residual scaling
   std::vector<int> unknown_controls() const;
   void apply(PeriodicSolution& s, const Eigen::VectorXd& dz, double a) const;
@@ -160,7 +198,20 @@ class PeriodicProblem {
   std::vector<Eigen::VectorXd> mode_scale_;  // per solved blade: scaled size of each mode (tip displacement / R, rotation)
   std::vector<std::vector<AirfoilCoefficients>> deltas_;  // [blade, grid point][station]; empty: quasi-steady
   std::vector<IncrementSource> sources_;                  // one per grid point, over deltas_
-  mutable JacobianLU lu_;                                 // the last factorised Jacobian
+  FourierBasis qbasis_;                                   // the airframe's harmonics
+  std::optional<AirframeCoupling> air_;
+  int na_ = 0;                          // airframe unknowns (modes x qbasis_ coefficients)
+  Eigen::VectorXd air_scale_;           // scaled size of each airframe mode (hub translation / R, rotation)
+  Eigen::VectorXd air_mean_stiffness_;  // the mean rows' coefficient: max(omega^2, (lowest harmonic Omega)^2) [1/s^2]
+  /// The inertial root load's derivatives in eta, eta' and eta'' (d/dpsi) of blade b about its mean
+  /// state in s: the airframe rows' dependence on the blade unknowns (the residual is exact).
+  struct RootDerivatives {
+    Eigen::MatrixXd eta, deta, eta2;
+  };
+  RootDerivatives root_derivatives(const PeriodicSolution& s, int b) const;
+  HubMotion hub_motion(const PeriodicSolution& s, const Eigen::RowVectorXd& B, const Eigen::RowVectorXd& B1,
+                       const Eigen::RowVectorXd& B2) const;
+  mutable JacobianLU lu_;  // the last factorised Jacobian
   mutable bool have_lu_ = false;
 };
 

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "blade_aero.hpp"
+#include "airframe_coupling.hpp"
 #include "cbm/dyn/aeroelastic.hpp"
 #include "wake_inflow.hpp"
 
@@ -35,6 +36,9 @@ struct AeroSetup {
   double flap_span = 1.0;     // R - e [m]
   double gravity = 0.0;       // [m/s^2]
   ModalOptions modal_options;
+  /// Coupled flights (AeroelasticOptions::coupled): the airframe without the blades; none when uncoupled.
+  std::optional<CoupledAirframe> airframe;
+  std::vector<std::string> warnings;  // legal but suspicious inputs, for FlightResult::warnings
 };
 
 }  // namespace cbm::dyn::detail

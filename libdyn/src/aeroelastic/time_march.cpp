@@ -98,7 +98,7 @@ InstantState RotorMarch::state_at(int blade, double psi, const Eigen::VectorXd& 
   s.deta = de;
   s.x = xs;
   s.c = blade_controls(c, pb_.blade(blade));
-  s.motion = motion;
+  if (motion) s.motion = *motion;
   if (!marching_.empty()) s.coefficients = &marching_[static_cast<std::size_t>(blade)];
   return s;
 }

@@ -22,6 +22,7 @@
 #include "cbm/aero/rotor_aero.hpp"
 #include "cbm/aero/unsteady.hpp"
 #include "cbm/core/types.hpp"
+#include "cbm/dyn/airframe.hpp"
 #include "cbm/dyn/flight_spec.hpp"
 #include "cbm/dyn/modes.hpp"
 #include "cbm/dyn/rotor_model.hpp"
@@ -33,6 +34,9 @@ namespace cbm::dyn {
 struct AeroelasticInputs {
   aero::RotorAero aero;  // lifting line, airfoils, air, inflow, rotation sense
   double gravity = 0.0;  // acceleration of gravity [m/s^2]; 0: no gravity (the rotor file's `gravity`)
+  /// The airframe the rotor sits on (the rotor file's `airframe:`, FORMATS.md section 12); used by
+  /// coupled flights (AeroelasticOptions::coupled). Null: none given.
+  std::shared_ptr<const AirframeModel> airframe;
 };
 
 enum class PeriodicMethod { HarmonicBalance, TimeMarching };
@@ -85,6 +89,12 @@ struct AeroelasticOptions {
   std::vector<double> section_load_stations;
   /// A flight to start from (trimmed flights only; FlightStart); null: the momentum estimate.
   std::shared_ptr<const FlightStart> start;
+  /// Rotor-fuselage coupling (`cbm flight --coupled`): the hub moves with AeroelasticInputs::airframe,
+  /// whose modes (without the blades' mass, which the blades bring back) are solved with the rotor.
+  bool coupled = false;
+  /// Coupled: the air sees the hub's motion too (its velocity and small rotations); false leaves the
+  /// coupling inertial, the two-degree-of-freedom model of the textbooks.
+  bool coupled_aerodynamics = true;
 };
 
 struct HarmonicSet {  // harmonics 0..H of one signal (cos[0] is the mean, sin[0] = 0)
@@ -192,10 +202,14 @@ struct FlightResult {
   std::vector<ModeSummary> modes;  // the rotating modes of the last linearisation
   int harmonics = 0, time_points = 0, inflow_states = 0;
   aero::UnsteadyModel unsteady = aero::UnsteadyModel::QuasiSteady;
-  int unsteady_iterations = 0;               // solutions with the sections' periodic response (delta airloads)
-  double unsteady_change = 0.0;              // last change of the coefficient increments [-]
-  std::optional<WakeCouplingReport> wake;    // inflow: vortex_wake
+  int unsteady_iterations = 0;             // solutions with the sections' periodic response (delta airloads)
+  double unsteady_change = 0.0;            // last change of the coefficient increments [-]
+  std::optional<WakeCouplingReport> wake;  // inflow: vortex_wake
+  /// Coupled flights: the airframe's response (vibration.json) to the hub loads above, which carry the
+  /// feedback; its rotor_mass_kg is the blades' mass taken out of the file's modes. Null: uncoupled.
+  std::shared_ptr<const VibrationResult> vibration;
   std::shared_ptr<const FlightStart> start;  // where this flight ended (harmonic balance), for a neighbour
+  std::vector<std::string> warnings;         // legal but suspicious inputs the analysis noticed
   double seconds = 0.0;                      // wall time of the analysis [s]
 };
 
