@@ -5,7 +5,9 @@
 // (3) the whole `cbm flight` process, sections included (target 5 s); (4) the flight with the file's
 // unsteady model off (quasi-steady) for comparison (issue 17: Leishman-Beddoes flight target 1 s) and
 // (5) its manoeuvre block (target 10 s); (6) the flight with four different blades (blade_differences,
-// target 4x the identical blades'). Wall-clock times, best of 3 (the machine is shared), with
+// target 4x the identical blades'); (7) the flight coupled to a 20-mode airframe (`--coupled`, target 2x the
+// uncoupled time; the SA349/2 SAMCEF model stands in for an airframe of that size: no UH-60A airframe
+// model is in the repository, and the solve's cost depends on the modes, not on whose they are). Wall-clock times, best of 3 (the machine is shared), with
 // problem sizes. Usage: bench_aero_uh60a [ROTOR.yaml].
 #include <algorithm>
 #include <chrono>
@@ -14,6 +16,7 @@
 #include <string>
 
 #include "cbm/core/threads.hpp"
+#include "cbm/dyn/airframe.hpp"
 #include "cbm/dyn/aeroelastic.hpp"
 #include "cbm/dyn/manoeuvre.hpp"
 #include "cbm/rotor/rotor_io.hpp"
@@ -91,6 +94,28 @@ int main(int argc, char** argv) {
     std::printf("four different blades: trimmed flight quasi-steady %.3f s (%.1fx the identical blades'), %s %.3f s (%.1fx)\n",
                 best_dis_qs, best_dis_qs / best_qs, cbm::aero::to_string(rf.aeroelastic->aero.lifting_line.unsteady).c_str(),
                 best_dis, best_dis / best_flight);
+  }
+  // Coupled to an airframe (issue 19: at most 2x the uncoupled time).
+  {
+    cbm::dyn::AeroelasticInputs cq = qs, cu = *rf.aeroelastic;
+    const auto af = std::make_shared<const cbm::dyn::AirframeModel>(
+        cbm::dyn::read_airframe(std::string(CBM_SOURCE_DIR) + "/examples/airframes/sa349_samcef.yaml"));
+    cq.airframe = cu.airframe = af;
+    cbm::dyn::AeroelasticOptions o;
+    o.coupled = true;
+    double best_cq = 1e30, best_cu = 1e30;
+    cbm::dyn::FlightResult f;
+    for (int rep = 0; rep < 2; ++rep) {
+      auto a = clock::now();
+      f = cbm::dyn::analyse_flight(rotor, cq, *rf.flight, o);
+      best_cq = std::min(best_cq, secs(a, clock::now()));
+      a = clock::now();
+      (void)cbm::dyn::analyse_flight(rotor, cu, *rf.flight, o);
+      best_cu = std::min(best_cu, secs(a, clock::now()));
+    }
+    std::printf("coupled to %d airframe modes (%s): trimmed flight quasi-steady %.3f s (%.1fx the uncoupled), %s %.3f s (%.1fx)\n",
+                af->modes(), f.converged ? "converged" : "NOT converged", best_cq, best_cq / best_qs,
+                cbm::aero::to_string(rf.aeroelastic->aero.lifting_line.unsteady).c_str(), best_cu, best_cu / best_flight);
   }
   // The whole command, as a user runs it.
   double best_cmd = 1e30;

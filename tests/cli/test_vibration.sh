@@ -3,7 +3,8 @@
 # a flight.json of `cbm flight`, the JSON keys of FORMATS.md with amplitudes and modal contributions
 # that add up, the pictures, and bad input (one line naming the file and the item, non-zero exit):
 # --rpm missing or <= 0 for a CSV, a CSV of several flights without --flight, a bad row, harmonic 0,
-# missing columns, unphysical airframe files.
+# missing columns, unphysical airframe files. `cbm flight --coupled` (the rotor file's `airframe:`):
+# vibration.json beside flight.json, consistent with `cbm vibration` of its hub loads; its bad input.
 set -u
 cbm=$1
 src=$2
@@ -48,6 +49,26 @@ blades=$(json "$tmp/f/flight.json" "d['blades']")
 check "flight.json: its rpm" test "$(json "$tmp/vf/vibration.json" "d['rpm']")" = "$(json "$tmp/f/flight.json" "d['rpm']")"
 check "flight.json: the N/rev harmonics" test "$(json "$tmp/vf/vibration.json" "d['harmonics'] == [$blades, 2 * $blades]")" = True
 
+# `cbm flight --coupled`: the SA349/2-like rotor on the SAMCEF airframe (its `airframe:`), vibration.json
+# beside flight.json, the airframe named in flight.json's models, the blades' mass out of the modes, and
+# the airframe's response that `cbm vibration` gives for the coupled hub loads with that mass removed.
+rotor="$src/examples/rotors/sa349_like.yaml"
+"$cbm" flight "$rotor" --coupled -o "$tmp/c" > "$tmp/stdout" 2> "$tmp/stderr"
+check "flight --coupled exits 0" test $? -eq 0
+check "flight --coupled: no warnings" test ! -s "$tmp/stderr"
+check "coupled: vibration.json beside flight.json" test -s "$tmp/c/vibration.json"
+for f in vibration_accel vibration_phasors_pilot_seat; do check "coupled: wrote $f.svg" test -s "$tmp/c/$f.svg"; done
+check "coupled: flight.json names the airframe" test "$(json "$tmp/c/flight.json" \
+  "int(d['models']['airframe']['name'] == 'sa349_samcef' and d['models']['airframe']['coupled'])")" -eq 1
+check "coupled: 3 blades of 9 kg/m over 5.05 m out of the modes" test "$(json "$tmp/c/vibration.json" \
+  "int(abs(d['rotor_mass_kg'] - 3 * 9.0 * 5.05) < 1e-6)")" -eq 1
+check "coupled: harmonics 3 and 6" test "$(json "$tmp/c/vibration.json" "d['harmonics'] == [3, 6]")" = True
+check "coupled: stdout prints the pilot seat" grep -q "pilot_seat" "$tmp/stdout"
+sed "s/rotor_mass_kg: 235.0/rotor_mass_kg: $(json "$tmp/c/vibration.json" "d['rotor_mass_kg']")/" "$af/sa349_samcef.yaml" > "$tmp/blades_out.yaml"
+"$cbm" vibration "$tmp/blades_out.yaml" --hub-loads "$tmp/c/flight.json" -o "$tmp/cv" > /dev/null 2>&1
+check "coupled: cbm vibration of the coupled hub loads gives the same response" test "$(json "$tmp/cv/vibration.json" \
+  "int(abs(d['points']['pilot_seat']['3']['accel_g']['z']['amplitude'] - json.load(open('$tmp/c/vibration.json'))['points']['pilot_seat']['3']['accel_g']['z']['amplitude']) < 1e-9)")" -eq 1
+
 # Bad input: one line naming the file and the item, non-zero exit.
 expect_error() {  # expect_error NAME PATTERN COMMAND...
   local name=$1 pattern=$2
@@ -82,6 +103,12 @@ expect_error "rotor mass too large" "heavy.yaml: rotor_mass_kg: 2350 kg leaves t
   "$cbm" vibration "$tmp/heavy.yaml" --hub-loads "$csv" --flight V3106 --rpm 387
 expect_error "missing hub loads file" "/nonexistent.csv: cannot read the file" "$cbm" vibration "$af/sa349_samcef.yaml" --hub-loads /nonexistent.csv --rpm 387
 expect_error "--hub-loads missing" "hub-loads is required" "$cbm" vibration "$af/sa349_samcef.yaml"
+expect_error "--coupled without an airframe" "airframe: --coupled needs the rotor file's" \
+  "$cbm" flight "$src/examples/rotors/model_rotor_wind_tunnel.yaml" --coupled -o "$tmp/x"
+sed 's|airframe: ../airframes/sa349_samcef.yaml|airframe: '"$tmp"'/neg.yaml|' "$rotor" > "$tmp/bad_af.yaml"
+expect_error "rotor file with a bad airframe" "neg.yaml: modes\[14\] (mode 15).gen_mass_kg" "$cbm" flight "$tmp/bad_af.yaml" --coupled -o "$tmp/x"
+sed 's|airframe: ../airframes/sa349_samcef.yaml|airframe: /nonexistent_airframe.yaml|' "$rotor" > "$tmp/no_af.yaml"
+expect_error "rotor file with a missing airframe" "nonexistent_airframe.yaml: cannot read" "$cbm" flight "$tmp/no_af.yaml" -o "$tmp/x"
 
 echo "test_vibration: $pass passed, $fail failed"
 test $fail -eq 0
