@@ -7,8 +7,8 @@
 // (5) its manoeuvre block (target 10 s); (6) the flight with four different blades (blade_differences,
 // target 4x the identical blades'); (7) the flight coupled to a 20-mode airframe (`--coupled`, target 2x the
 // uncoupled time; the SA349/2 SAMCEF model stands in for an airframe of that size: no UH-60A airframe
-// model is in the repository, and the solve's cost depends on the modes, not on whose they are). Wall-clock times, best of 3 (the machine is shared), with
-// problem sizes. Usage: bench_aero_uh60a [ROTOR.yaml].
+// model is in the repository, and the solve's cost depends on the modes, not on whose they are). Wall-clock times, best of 3 (the
+// machine is shared), with problem sizes. Usage: bench_aero_uh60a [ROTOR.yaml].
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -113,9 +113,10 @@ int main(int argc, char** argv) {
       (void)cbm::dyn::analyse_flight(rotor, cu, *rf.flight, o);
       best_cu = std::min(best_cu, secs(a, clock::now()));
     }
-    std::printf("coupled to %d airframe modes (%s): trimmed flight quasi-steady %.3f s (%.1fx the uncoupled), %s %.3f s (%.1fx)\n",
-                af->modes(), f.converged ? "converged" : "NOT converged", best_cq, best_cq / best_qs,
-                cbm::aero::to_string(rf.aeroelastic->aero.lifting_line.unsteady).c_str(), best_cu, best_cu / best_flight);
+    std::printf(
+        "coupled to %d airframe modes (%s): trimmed flight quasi-steady %.3f s (%.1fx the uncoupled), %s %.3f s (%.1fx)\n",
+        af->modes(), f.converged ? "converged" : "NOT converged", best_cq, best_cq / best_qs,
+        cbm::aero::to_string(rf.aeroelastic->aero.lifting_line.unsteady).c_str(), best_cu, best_cu / best_flight);
   }
   // The whole command, as a user runs it.
   double best_cmd = 1e30;

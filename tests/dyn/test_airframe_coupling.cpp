@@ -12,6 +12,8 @@
 //    undamped vibration absorber turned around). Modes tuned near N/rev, on either side.
 //  - The airframe's response in vibration.json is the file's modes without the blades under the
 //    coupled hub loads: its hub acceleration satisfies the same closed form.
+//  - The air sees the hub's plunge: the rotor's apparent mass gains the strip-theory damping.
+//  - Harmonic balance against time marching with the airframe: the same periodic solution.
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -231,9 +233,45 @@ TEST(AirframeCoupling, RefusesWhatItCannotSolve) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("airframe"), std::string::npos) << e.what();
   }
+  r.in.aero.inflow.kind = aero::InflowKind::VortexWake;
   r.in.airframe = three_modes(1.0, 1.0);
-  o.method = PeriodicMethod::TimeMarching;
   EXPECT_THROW(analyse_flight(r, f, o), InputError);
+}
+
+TEST(AirframeCoupling, HarmonicBalanceAgainstTimeMarching) {
+  // The same periodic solution by both methods, on the elastic rotor (given controls: the march does
+  // not trim) on the three-mode airframe, the air seeing the hub move; the same linearised models.
+  AeroRotor r = test::elastic_rotor(aero::InflowKind::PittPeters, 4);
+  r.in.airframe = three_modes(1.0, 1.0);
+  const FlightSpec f = given_controls(0.25);
+  AeroelasticOptions o;
+  o.elements = 12;
+  o.coupled = true;
+  o.relinearisations = 0;  // the march keeps the first linearisation
+  o.harmonics = 16;        // the harmonic balance's truncation below the march's step error
+  const FlightResult hb = analyse_flight(r, f, o);
+  ASSERT_TRUE(hb.converged);
+  o.method = PeriodicMethod::TimeMarching;
+  o.steps_per_rev = 720;
+  const FlightResult tm = analyse_flight(r, f, o);
+  ASSERT_TRUE(tm.converged);
+  const double T = hb.perf.thrust_N;
+  const PointHarmonic& a = hb.vibration->points[0].harmonics[0];
+  const PointHarmonic& b = tm.vibration->points[0].harmonics[0];
+  double dz = 0.0;
+  for (int c = 0; c < 3; ++c)
+    dz = std::max(dz, std::hypot(a.accel_g[c].cos - b.accel_g[c].cos, a.accel_g[c].sin - b.accel_g[c].sin));
+  std::printf(
+      "HB against TM (720 steps, %d revolutions): hub loads %.2e T apart, 4/rev pilot seat z %.4f g (HB) %.4f g (TM), %.2e g "
+      "apart\n",
+      tm.iterations, hub_difference(hb, tm) / T, a.accel_g[2].amplitude(), b.accel_g[2].amplitude(), dz);
+  // Each method has its own discretisation error, and both converge to one answer: the march's 4/rev
+  // pilot-seat acceleration is 0.1480, 0.1462, 0.1458 g at 360, 720, 1440 steps (second order, to
+  // 0.1457 g), the harmonic balance's 0.1467 and 0.1455 g with 10 and 16 harmonics (measured; the
+  // uncoupled rotor's hub loads differ between the methods by 5e-5 T with 10 harmonics, 2e-5 T with
+  // 16). Measured here: 3.6e-5 T and 0.8 % of the acceleration.
+  EXPECT_LT(hub_difference(hb, tm), 6e-5 * T);
+  EXPECT_LT(dz, 0.012 * a.accel_g[2].amplitude());
 }
 
 }  // namespace

@@ -668,8 +668,6 @@ FlightResult detail::analyse_flight_then(const RotorModel& rotor, const Aeroelas
   } else {
     if (su.wake)
       throw InputError(rotor.name, "--method time_marching", "is not coupled to the vortex_wake inflow (use harmonic_balance)");
-    if (su.airframe)
-      throw InputError(rotor.name, "--method time_marching", "does not carry the coupled airframe (use harmonic_balance)");
     if (spec.trim.type != TrimType::None)
       throw InputError(rotor.name, "--method time_marching", "checks a given set of controls only (trim type none)");
     TimeMarchOptions to;

@@ -182,11 +182,9 @@ void PeriodicProblem::set_airframe(AirframeCoupling a) {
   air_ = std::move(a);
 }
 
-HubMotion PeriodicProblem::hub_motion(const PeriodicSolution& s, const Eigen::RowVectorXd& B, const Eigen::RowVectorXd& B1,
-                                      const Eigen::RowVectorXd& B2) const {
+HubMotion PeriodicProblem::hub_motion_of(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq) const {
   const AirframeCoupling& a = *air_;
   const double W = blade_.front().modal->omega;
-  const Eigen::VectorXd q = s.A * B.transpose(), dq = s.A * B1.transpose(), ddq = s.A * B2.transpose();
   const Vector6d u = a.hub * q, du = W * (a.hub * dq), ddu = W * W * (a.hub * ddq);
   HubMotion m;
   m.a = ddu.head<3>();
@@ -196,6 +194,11 @@ HubMotion PeriodicProblem::hub_motion(const PeriodicSolution& s, const Eigen::Ro
   m.theta = u.tail<3>();
   m.aero = a.aerodynamics;
   return m;
+}
+
+HubMotion PeriodicProblem::hub_motion(const PeriodicSolution& s, const Eigen::RowVectorXd& B, const Eigen::RowVectorXd& B1,
+                                      const Eigen::RowVectorXd& B2) const {
+  return hub_motion_of(s.A * B.transpose(), s.A * B1.transpose(), s.A * B2.transpose());
 }
 
 namespace {

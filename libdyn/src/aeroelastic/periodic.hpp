@@ -114,6 +114,9 @@ class PeriodicProblem {
   /// Puts the hub on an airframe (before initial()); its modes' shapes must have 6 rows.
   void set_airframe(AirframeCoupling airframe);
   bool coupled() const { return air_.has_value(); }
+  const AirframeCoupling& airframe() const { return *air_; }
+  /// The hub's motion for airframe coordinates q and their first and second derivatives in psi.
+  HubMotion hub_motion_of(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq) const;
   /// The hub's motion at time psi / Omega of a coupled solution (blade 0 at azimuth psi).
   HubMotion hub_motion(const PeriodicSolution& s, double psi) const;
   int blades() const { return blades_; }

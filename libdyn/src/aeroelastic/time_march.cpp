@@ -5,6 +5,8 @@
 
 #include <Eigen/LU>
 
+#include "blade_loads.hpp"
+#include "cbm/aero/hub_loads.hpp"
 #include "cbm/error.hpp"
 
 namespace cbm::dyn::detail {
@@ -72,7 +74,55 @@ RotorMarch::RotorMarch(const PeriodicProblem& pb, const Controls& c, double ct_g
   // states at the step's start; they move on when the step is done.
   if (sections)
     for (int k = 0; k < N_; ++k) marching_.emplace_back(*sections, h_);
+  if (pb.coupled()) q_ = dq_ = ddq_ = Eigen::VectorXd::Zero(pb.airframe().omega.size());
   initial_accelerations();
+}
+
+HubMotion RotorMarch::airframe_motion(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq) const {
+  return pb_.hub_motion_of(q, dq, ddq);
+}
+
+Vector6d RotorMarch::hub_loads_of(double psi, const std::vector<Eigen::VectorXd>& e, const std::vector<Eigen::VectorXd>& de,
+                                  const std::vector<Eigen::VectorXd>& dd, const Eigen::VectorXd& x, const Controls& c,
+                                  const HubMotion* motion) const {
+  Vector6d F = Vector6d::Zero();
+  for (int k = 0; k < N_; ++k) {
+    const auto kk = static_cast<std::size_t>(k);
+    const InstantState st = state_at(k, psi, e[kk], de[kk], x, c, motion);
+    const Vector6d root = evaluate(pb_.blade(k), st, false).aero + inertial_root_load(pb_.blade(k), st, dd[kk]);
+    F += aero::to_hub_frame(root, st.psi);
+  }
+  return F;
+}
+
+void RotorMarch::release_airframe(const Vector6d& mean_hub_load) {
+  const AirframeCoupling& af = pb_.airframe();
+  const auto nq = af.omega.size();
+  const double W = b_.modal->omega, h = h_;
+  hub_mean_ = mean_hub_load;
+  if (!air_on_) {
+    // The rotor's rigid inertia in the airframe's coordinates: minus the generalised hub load of a
+    // unit acceleration q''_i = 1 of each mode (the blades' states held), over Omega^2.
+    rotor_mass_.resize(nq, nq);
+    const HubMotion still = airframe_motion(q_, dq_, ddq_);
+    const Vector6d F0 = hub_loads_of(psi_, eta_, deta_, dd_, x_, c_, &still);
+    for (Eigen::Index i = 0; i < nq; ++i) {
+      Eigen::VectorXd ddq = ddq_;
+      ddq(i) += 1.0;
+      const HubMotion m = airframe_motion(q_, dq_, ddq);
+      rotor_mass_.col(i) = -af.hub.transpose() * (hub_loads_of(psi_, eta_, deta_, dd_, x_, c_, &m) - F0) / (W * W);
+    }
+    const Eigen::VectorXd C = 2.0 * af.zeta.cwiseProduct(af.omega), K = af.omega.cwiseAbs2();
+    Eigen::MatrixXd S = W * W * (Eigen::MatrixXd::Identity(nq, nq) + rotor_mass_);
+    S.diagonal() += 0.5 * h * W * C + 0.25 * h * h * K;
+    air_lu_.compute(S);
+  }
+  air_on_ = true;
+}
+
+void RotorMarch::recentre_airframe(const Eigen::VectorXd& mean_q, const Eigen::VectorXd& mean_dq) {
+  q_ -= mean_q;
+  dq_ -= mean_dq;
 }
 
 void RotorMarch::start_from(const PeriodicSolution& s) {
@@ -121,9 +171,11 @@ void RotorMarch::initial_accelerations() {
     dd_[kk] = (r.Q - W * m.D * deta_[kk] - m.lambda.cwiseProduct(eta_[kk])) / (W * W);
     tau_ += r.F;
   }
+  if (pb_.coupled()) hub_ = hub_loads_of(psi_, eta_, deta_, dd_, x_, c_, motion_);
 }
 
 void RotorMarch::step(const Controls& c1, const HubMotion* motion1) {
+  if (pb_.coupled() && motion1) throw InputError("", "hub motion", "a coupled airframe moves the hub itself");
   const InflowModel& inflow = *b_.inflow;
   const double W = b_.modal->omega, h = h_;
   const RotorFlow flow = rotor_flow(b_.env, c1.shaft);
@@ -141,6 +193,21 @@ void RotorMarch::step(const Controls& c1, const HubMotion* motion1) {
   Eigen::VectorXd x1 = x_, tau1 = tau_;
   if (nx_ && inflow.dynamic() && x_rate_.size() == nx_)
     x1 += x_rate_last_.size() == nx_ ? Eigen::VectorXd(h * (2.0 * x_rate_ - x_rate_last_)) : Eigen::VectorXd(h * x_rate_);
+  // The coupled airframe: its acceleration predicted as the blades', the rest by Newmark.
+  const bool air = pb_.coupled() && air_on_;
+  Eigen::VectorXd aq = air ? ddq_ : Eigen::VectorXd(), q1, dq1;
+  if (air && ddq_last_.size() == ddq_.size()) aq += ddq_ - ddq_last_;
+  auto newmark_air = [&] {
+    q1 = q_ + h * dq_ + 0.25 * h * h * (ddq_ + aq);
+    dq1 = dq_ + 0.5 * h * (ddq_ + aq);
+  };
+  HubMotion air_motion;
+  if (pb_.coupled()) {
+    if (air) newmark_air();
+    air_motion = air ? airframe_motion(q1, dq1, aq) : airframe_motion(q_, dq_, ddq_);
+    motion1 = &air_motion;
+  }
+  Vector6d hub1 = Vector6d::Zero();
   for (int sweep = 0; sweep < o_.max_sweeps; ++sweep) {
     tau1.setZero();
     for (int k = 0; k < N_; ++k) {
@@ -179,18 +246,43 @@ void RotorMarch::step(const Controls& c1, const HubMotion* motion1) {
       // forcing; otherwise evaluate again at the final state.
       if (nx_) tau1 += settled ? F_last : evaluate(bk, state_at(k, psi1, e1[kk], de1[kk], x1, c1, motion1), false).F;
     }
-    if (!inflow.dynamic()) break;
-    // Trapezoidal inflow step with the new forcing: M (x1 - x)/h = (f(x) + f(x1))/2, f = tau - g.
-    const Eigen::VectorXd z = Eigen::VectorXd::Zero(nx_);
-    const Eigen::VectorXd f0 = -inflow.residual(x_, z, tau_, flow);
-    const Eigen::VectorXd xn = solve_inflow(x1, 6, [&](const Eigen::VectorXd& xv) {
-      return Eigen::VectorXd(inflow.mass() * (xv - x_) / h + 0.5 * (inflow.residual(xv, z, tau1, flow) - f0));
-    });
-    const double dxn = (xn - x1).cwiseAbs().maxCoeff();
-    x1 = xn;
-    // The blades were solved with the inflow before this update: when it moved by less than the
-    // tolerance, they are the step's to within it (another sweep would change them by as little).
-    if (dxn < kSweepTolerance) break;
+    bool done = true;
+    if (inflow.dynamic()) {
+      // Trapezoidal inflow step with the new forcing: M (x1 - x)/h = (f(x) + f(x1))/2, f = tau - g.
+      const Eigen::VectorXd z = Eigen::VectorXd::Zero(nx_);
+      const Eigen::VectorXd f0 = -inflow.residual(x_, z, tau_, flow);
+      const Eigen::VectorXd xn = solve_inflow(x1, 6, [&](const Eigen::VectorXd& xv) {
+        return Eigen::VectorXd(inflow.mass() * (xv - x_) / h + 0.5 * (inflow.residual(xv, z, tau1, flow) - f0));
+      });
+      // The blades were solved with the inflow before this update: when it moved by less than the
+      // tolerance, they are the step's to within it (another sweep would change them by as little).
+      done = (xn - x1).cwiseAbs().maxCoeff() < kSweepTolerance;
+      x1 = xn;
+    }
+    if (pb_.coupled()) {
+      hub1 = hub_loads_of(psi1, e1, de1, a, x1, c1, motion1);
+      if (air) {
+        // The airframe's step: W^2 q'' + W C q' + K q = Phi' (F - F_mean), with the rotor's rigid
+        // inertia M_r moved to the left (F = F_rest - W^2 M_r q'': F was computed with aq).
+        const AirframeCoupling& af = pb_.airframe();
+        const double W0 = b_.modal->omega;
+        const Eigen::VectorXd C = 2.0 * af.zeta.cwiseProduct(af.omega), K = af.omega.cwiseAbs2();
+        const Eigen::VectorXd rhs = af.hub.transpose() * (hub1 - hub_mean_) + W0 * W0 * (rotor_mass_ * aq) -
+                                    W0 * C.cwiseProduct(dq_ + 0.5 * h * ddq_) -
+                                    K.cwiseProduct(q_ + h * dq_ + 0.25 * h * h * ddq_);
+        const Eigen::VectorXd an = air_lu_.solve(rhs);
+        double d = 0.0;
+        for (Eigen::Index i = 0; i < an.size(); ++i)
+          d = std::max(d, 0.25 * h * h * std::abs(an(i) - aq(i)) *
+                              (af.hub.col(i).head<3>().norm() / b_.env.radius + af.hub.col(i).tail<3>().norm()));
+        aq = an;
+        newmark_air();
+        air_motion = airframe_motion(q1, dq1, aq);
+        done = done && d < kSweepTolerance;
+        if (!done && sweep + 1 == o_.max_sweeps) hub1 = hub_loads_of(psi1, e1, de1, a, x1, c1, motion1);
+      }
+    }
+    if (done) break;
   }
   for (int k = 0; k < N_; ++k) {
     const auto kk = static_cast<std::size_t>(k);
@@ -205,6 +297,16 @@ void RotorMarch::step(const Controls& c1, const HubMotion* motion1) {
   tau_ = tau1;
   c_ = c1;
   motion_ = motion1;
+  if (pb_.coupled()) {
+    hub_ = hub1;
+    if (air) {
+      q_ = q1, dq_ = dq1;
+      ddq_last_ = std::move(ddq_);
+      ddq_ = aq;
+    }
+    air_motion_ = air_motion;
+    motion_ = &air_motion_;
+  }
   psi_ = psi1;
   ++j_;
 }
@@ -239,16 +341,42 @@ MarchResult march_to_periodic(const PeriodicProblem& pb, const Controls& c, doub
     for (int k = 1; k < B; ++k) sol.E_rest[static_cast<std::size_t>(k - 1)] = E[static_cast<std::size_t>(k)];
     return sol;
   };
+  // A coupled airframe: fixed for the first revolutions (the blades settle and give the mean hub load
+  // it does not carry), then released; its harmonics join the convergence measure.
+  const bool coupled = pb.coupled();
+  const int nq = coupled ? static_cast<int>(pb.airframe().omega.size()) : 0;
+  constexpr int kFixedRevolutions = 2;
+  Eigen::VectorXd qscale(nq);
+  for (int i = 0; i < nq; ++i)
+    qscale(i) = pb.airframe().hub.col(i).head<3>().norm() / b.env.radius + pb.airframe().hub.col(i).tail<3>().norm();
+  Eigen::MatrixXd prevA = Eigen::MatrixXd::Zero(nq, pb.airframe_basis().size()), A;
   for (int rev = 0; rev < o.max_revolutions; ++rev) {
     std::vector<Eigen::MatrixXd> samples;  // each blade's eta at psi_j of blade 0
     for (int k = 0; k < B; ++k) samples.emplace_back(pb.blade(k).modal->size(), steps);
-    Eigen::MatrixXd xsamples(std::max(nx, 1), steps);
+    Eigen::MatrixXd xsamples(std::max(nx, 1), steps), qsamples(std::max(nq, 1), steps), dqsamples(std::max(nq, 1), steps);
     Eigen::VectorXd tau_mean = Eigen::VectorXd::Zero(nx);
+    Vector6d hub_mean = Vector6d::Zero();
     for (int j = 0; j < steps; ++j) {
       for (int k = 0; k < B; ++k) samples[static_cast<std::size_t>(k)].col(j) = rm.eta(k);
       if (nx) xsamples.col(j) = rm.x();
       tau_mean += rm.tau() / steps;
+      if (coupled) {
+        qsamples.col(j) = rm.airframe();
+        hub_mean += rm.hub_loads() / steps;
+      }
       rm.step(c);
+    }
+    if (coupled) {
+      if (rev + 1 >= kFixedRevolutions) rm.release_airframe(hub_mean);
+      if (rev + 1 > kFixedRevolutions) {
+        // The drift of the rigid-body modes: the revolution's mean position, and its mean rate (the
+        // change of position over it).
+        const Eigen::VectorXd mq = qsamples.rowwise().mean();
+        const Eigen::VectorXd mdq = (rm.airframe() - qsamples.col(0)) / (2.0 * std::numbers::pi);
+        rm.recentre_airframe(mq, mdq);
+      }
+      A = pb.airframe_basis().coefficients(qsamples);
+      A.col(0).setZero();
     }
     std::vector<Eigen::MatrixXd> E;
     double change = 0.0;
@@ -259,12 +387,17 @@ MarchResult march_to_periodic(const PeriodicProblem& pb, const Controls& c, doub
         change = std::max(change, (E[kk].row(i) - prevE[kk].row(i)).cwiseAbs().maxCoeff() * scale[kk](i));
     }
     prevE = E;
+    if (coupled) {
+      for (int i = 0; i < nq; ++i) change = std::max(change, (A.row(i) - prevA.row(i)).cwiseAbs().maxCoeff() * qscale(i));
+      prevA = A;
+    }
     out.revolutions = rev + 1;
     out.change = change;
     // Algebraic inflow: g(x) = mean forcing of the revolution.
     rm.settle_algebraic_inflow(tau_mean);
-    if (rev > 2 && change < o.tolerance) {
+    if (rev > 2 + (coupled ? kFixedRevolutions : 0) && change < o.tolerance) {
       out.solution = solution_of(E);
+      if (coupled) out.solution.A = A;
       Eigen::MatrixXd X = Eigen::MatrixXd::Zero(nx, xb.size());
       if (nx) {
         if (b.inflow->dynamic())
@@ -281,6 +414,7 @@ MarchResult march_to_periodic(const PeriodicProblem& pb, const Controls& c, doub
     }
   }
   out.solution = solution_of(prevE);
+  if (coupled) out.solution.A = prevA;
   out.solution.converged = false;
   out.solution.iterations = out.revolutions;
   out.solution.step = out.change;

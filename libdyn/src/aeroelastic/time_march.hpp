@@ -7,6 +7,14 @@
 // inflow (uniform, linear) follows the mean thrust of the last revolution, as the harmonic balance
 // keeps its mean only. march_to_periodic: converged when the harmonics of blade 0 change by less
 // than the tolerance (scaled tip displacement over R) from one revolution to the next.
+//
+// A coupled airframe (PeriodicProblem::coupled) marches with the blades: its modal equations by the
+// same Newmark rule, driven by the hub loads of all blades (force summation) less their mean (the
+// aircraft's weight and trim hold the mean, as the harmonic balance holds the airframe's mean at zero),
+// its motion the blades' base motion. The rotor's instantaneous rigid inertia at the hub is carried on
+// the airframe's side of each step (the added-mass problem of partitioned solutions: without it the
+// sweeps diverge whenever the rotor outweighs the airframe's modal mass) and the sweeps iterate the
+// blades, the inflow and the airframe until they agree.
 #include <functional>
 
 #include "periodic.hpp"
@@ -55,10 +63,23 @@ class RotorMarch {
   /// d^2 eta / dpsi^2 of a blade now.
   const Eigen::VectorXd& accel(int blade) const { return dd_[static_cast<std::size_t>(blade)]; }
 
+  /// Coupled airframe: its modal coordinates now, the hub loads of all blades now (hub frame), and
+  /// the airframe switched on (it stays fixed until then) with the mean hub load it does not carry.
+  const Eigen::VectorXd& airframe() const { return q_; }
+  const Vector6d& hub_loads() const { return hub_; }
+  void release_airframe(const Vector6d& mean_hub_load);
+  /// The revolution's mean of the airframe's coordinates and rates taken out (its rigid-body modes
+  /// would otherwise keep the drift of the start; zero at a periodic state).
+  void recentre_airframe(const Eigen::VectorXd& mean_q, const Eigen::VectorXd& mean_dq);
+
  private:
   InstantState state_at(int blade, double psi, const Eigen::VectorXd& e, const Eigen::VectorXd& de, const Eigen::VectorXd& xs,
                         const Controls& c, const HubMotion* motion) const;
   void initial_accelerations();
+  HubMotion airframe_motion(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq) const;
+  Vector6d hub_loads_of(double psi, const std::vector<Eigen::VectorXd>& e, const std::vector<Eigen::VectorXd>& de,
+                        const std::vector<Eigen::VectorXd>& dd, const Eigen::VectorXd& x, const Controls& c,
+                        const HubMotion* motion) const;
 
   const PeriodicProblem& pb_;
   const BladeAero& b_;
@@ -75,6 +96,13 @@ class RotorMarch {
   Eigen::VectorXd x_rate_;               // dx/dpsi of the last step (the inflow predictor)
   Eigen::VectorXd x_rate_last_;          // of the step before
   std::vector<MarchSections> marching_;  // every blade's unsteady sections (empty: quasi-steady)
+  // Coupled airframe (empty when the hub is fixed): coordinates, rates and accelerations in psi.
+  bool air_on_ = false;
+  Eigen::VectorXd q_, dq_, ddq_, ddq_last_;
+  Vector6d hub_ = Vector6d::Zero(), hub_mean_ = Vector6d::Zero();
+  Eigen::MatrixXd rotor_mass_;                   // the rotor's rigid inertia in the airframe's coordinates [kg]
+  Eigen::PartialPivLU<Eigen::MatrixXd> air_lu_;  // the airframe's step matrix, the rotor's inertia included
+  HubMotion air_motion_;                         // the hub's motion now
 };
 
 struct MarchResult {
