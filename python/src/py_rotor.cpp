@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <pybind11/stl.h>
 
+#include "cbm/dyn/airframe.hpp"
 #include "cbm/rotor/aero_outputs.hpp"
 #include "cbm/rotor/input_checks.hpp"
 #include "py_common.hpp"
@@ -232,8 +233,12 @@ void bind_rotor(py::module_& m) {
           "as `cbm hover`: the hover.json document (FORMATS.md section 7) as a dict. Releases the GIL.")
       .def(
           "flight",
-          [](const Rotor& r, std::optional<double> mu, std::optional<double> shaft_deg, const std::optional<py::dict>& trim) {
-            aeroelastic_inputs(*r.analysis, "flight");
+          [](const Rotor& r, std::optional<double> mu, std::optional<double> shaft_deg, const std::optional<py::dict>& trim,
+             bool coupled) {
+            const dyn::AeroelasticInputs& in = aeroelastic_inputs(*r.analysis, "flight");
+            if (coupled && !in.airframe)
+              throw InputError(r.path, "airframe",
+                               "coupled=True needs the rotor file's `airframe: FILE.yaml` (FORMATS.md section 12)");
             dyn::FlightSpec spec;
             if (r.analysis->flight)
               spec = *r.analysis->flight;
@@ -242,18 +247,26 @@ void bind_rotor(py::module_& m) {
             if (mu) spec.mu = *mu, spec.speed.reset();
             if (shaft_deg) spec.shaft_deg = *shaft_deg;
             if (trim) spec.trim = trim_from_dict(*trim);
-            std::string text;
+            std::string text, vibration;
             {
               py::gil_scoped_release release;
-              text = flight_document(*r.analysis, analyse_flight(*r.analysis, spec));
+              dyn::AeroelasticOptions options;
+              options.coupled = coupled;
+              const dyn::FlightResult f = analyse_flight(*r.analysis, spec, options);
+              text = flight_document(*r.analysis, f);
+              if (f.vibration) vibration = dyn::vibration_json(*f.vibration, -1);
             }
-            return json_to_python(text);
+            py::object out = json_to_python(text);
+            if (!vibration.empty()) out["vibration"] = json_to_python(vibration);
+            return out;
           },
           py::kw_only(), py::arg("mu") = py::none(), py::arg("shaft_deg") = py::none(), py::arg("trim") = py::none(),
+          py::arg("coupled") = false,
           "Trimmed forward flight, as `cbm flight`: advance ratio mu [-], shaft angle shaft_deg [deg] (positive nose up), "
           "trim a dict of the rotor file's flight.trim keys ({'type': 'wind_tunnel', 'ct': 0.0064}, ...); None keeps the "
-          "rotor file's. Returns the flight.json document (FORMATS.md section 7) as a dict (converged: false when the "
-          "trim did not converge). Releases the GIL.")
+          "rotor file's. coupled=True moves the hub with the rotor file's airframe (`cbm flight --coupled`) and adds "
+          "the vibration.json document (FORMATS.md section 12) under 'vibration'. Returns the flight.json document "
+          "(FORMATS.md section 7) as a dict (converged: false when the trim did not converge). Releases the GIL.")
       .def(
           "manoeuvre",
           [](const Rotor& r, int steps_per_rev, int lead_in) {

@@ -61,3 +61,17 @@ def test_errors_are_the_cli_messages():
     heavy["rotor_mass_kg"] = 1000.0
     with pytest.raises(cbm.InputError, match="rotor_mass_kg: 1000 kg leaves the generalised mass matrix"):
         cbm.read_airframe(heavy)
+
+
+def test_coupled_flight_equals_cli(tmp_path):
+    # Rotor.flight(coupled=True) is `cbm flight --coupled`: the same flight.json and vibration.json.
+    rotor = SOURCE / "examples" / "rotors" / "sa349_like.yaml"
+    run_cli("flight", rotor, "--coupled", "-o", tmp_path)
+    d = cbm.read_rotor(str(rotor)).flight(coupled=True)
+    doc, vib = load_json(tmp_path / "flight.json"), load_json(tmp_path / "vibration.json")
+    assert d["models"]["airframe"] == doc["models"]["airframe"]
+    assert d["hub_loads"] == doc["hub_loads"]
+    assert d["vibration"]["points"] == vib["points"]
+    assert "vibration" not in cbm.read_rotor(str(rotor)).flight()
+    with pytest.raises(cbm.InputError, match="coupled=True needs the rotor file's `airframe: FILE.yaml`"):
+        cbm.read_rotor(str(SOURCE / "examples" / "rotors" / "model_rotor_wind_tunnel.yaml")).flight(coupled=True)
