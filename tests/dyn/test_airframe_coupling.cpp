@@ -221,6 +221,42 @@ TEST(AirframeCoupling, TheAirDampsTheHubsPlunge) {
   EXPECT_NEAR(-m_app.imag() * w, Ca, 0.01 * Ca);
 }
 
+TEST(AirframeCoupling, NominalDifferencesReproduceIdenticalBlades) {
+  // Every blade solved (blade_differences, all scales 1): the airframe then carries every harmonic
+  // and each blade its own motion, and the solution is the identical blades' to the solver's tolerance;
+  // one blade heavier puts 1/rev on the hub and the airframe responds at 1/rev.
+  AeroRotor r = test::elastic_rotor(aero::InflowKind::PittPeters, 4);
+  r.in.airframe = three_modes(1.0, 1.0);
+  const FlightSpec f = given_controls(0.25);
+  AeroelasticOptions o;
+  o.elements = 12;
+  o.coupled = true;
+  const FlightResult same = analyse_flight(r, f, o);
+  ASSERT_TRUE(same.converged);
+  for (int k = 1; k <= r.blades; ++k) r.differences.push_back({k, 1.0, 1.0, 0.0, {}});
+  const FlightResult all = analyse_flight(r, f, o);
+  ASSERT_TRUE(all.converged);
+  const double T = same.perf.thrust_N;
+  ASSERT_TRUE(all.vibration);
+  const std::vector<int> expect{1, 2, 3, 4, 5, 6, 7, 8};
+  EXPECT_EQ(all.vibration->harmonics, expect);
+  const double a4 = same.vibration->points[0].harmonics[0].accel_g[2].amplitude();
+  const double a4_all = all.vibration->points[0].harmonics[3].accel_g[2].amplitude();
+  const double a1 = all.vibration->points[0].harmonics[0].accel_g[2].amplitude();
+  std::printf("nominal differences, coupled: hub loads %.1e T apart, 4/rev pilot seat %.6f g against %.6f g, 1/rev %.1e g\n",
+              hub_difference(all, same) / T, a4_all, a4, a1);
+  EXPECT_LT(hub_difference(all, same), 1e-9 * T);
+  EXPECT_NEAR(a4_all, a4, 1e-8 * a4);
+  EXPECT_LT(a1, 1e-8 * a4);
+  r.differences[1].mass_scale = 1.05;
+  const FlightResult heavy = analyse_flight(r, f, o);
+  ASSERT_TRUE(heavy.converged);
+  const double h1 = heavy.vibration->points[0].harmonics[0].accel_g[2].amplitude();
+  std::printf("blade 2 5 %% heavier: 1/rev pilot seat %.4f g (4/rev %.4f g)\n", h1,
+              heavy.vibration->points[0].harmonics[3].accel_g[2].amplitude());
+  EXPECT_GT(h1, 1e-3 * a4);
+}
+
 TEST(AirframeCoupling, RefusesWhatItCannotSolve) {
   AeroRotor r = test::elastic_rotor(aero::InflowKind::PittPeters, 4);
   AeroelasticOptions o;
