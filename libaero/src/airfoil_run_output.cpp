@@ -1,5 +1,5 @@
-// Outputs of the pitching-airfoil driver (FORMATS.md section 11): airfoil.json with exactly the keys of
-// FORMATS.md, and airfoil_loops.svg, six panels (cl, cd, cm; cn, cc, separation point) against alpha with
+// Outputs of the pitching-airfoil driver (FORMATS.md section 11): airfoil.json with the keys of
+// FORMATS.md and a units block, and airfoil_loops.svg, six panels (cl, cd, cm; cn, cc, separation point) against alpha with
 // the upstroke, the downstroke and the static curve told apart.
 #include <algorithm>
 #include <cmath>
@@ -81,6 +81,10 @@ std::string airfoil_json(const AirfoilRun& run, int indent) {
   j["cn"] = run.cn;
   j["cc"] = run.cc;
   j["static"] = {{"alpha_deg", run.static_alpha_deg}, {"cl", run.static_cl}, {"cd", run.static_cd}, {"cm", run.static_cm}};
+  j["units"] = {{"mach", "-"},
+                {"k", "- (reduced frequency omega c / (2 V))"},
+                {"alpha_deg", "deg"},
+                {"cl cd cm cn cc", "- (cl, cd relative to the free stream, cn, cc to the chord, cm about c/4 nose up)"}};
   return j.dump(indent);
 }
 

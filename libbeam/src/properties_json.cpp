@@ -54,6 +54,18 @@ std::string to_json(const SectionProperties& p, int indent) {
   j["shear_center"] = vec2(p.shear_center);
   j["principal_inertia_angle_deg"] = p.principal_inertia_angle_deg;
   j["mesh"] = {{"nodes", p.nodes}, {"elements", p.elements}, {"element_order", to_string(p.order)}};
+  // SI for SI inputs (FORMATS.md section 4); a layup in another consistent system (mm, N, t) gives
+  // the same quantities in that system's units.
+  j["units"] = {{"system", "SI for SI inputs (the layup's consistent units otherwise: L length, F force, M mass)"},
+                {"area", "m^2"},
+                {"mass_per_length", "kg/m"},
+                {"mass_matrix", "VABS order (1 axial, 2, 3, then rotations): kg/m, kg, kg m"},
+                {"classical_stiffness", "(EA, GJ, EI2, EI3 and their couplings): N, N m, N m^2"},
+                {"timoshenko_stiffness", "VABS order (F1 F2 F3 M1 M2 M3): N, N m, N m^2"},
+                {"mass_center", "m"},
+                {"tension_center", "m"},
+                {"shear_center", "m"},
+                {"principal_inertia_angle_deg", "deg"}};
   return j.dump(indent);
 }
 

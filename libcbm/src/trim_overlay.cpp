@@ -7,8 +7,10 @@
 #include <set>
 
 #include "cbm/cbm/geometry.hpp"
+#include "cbm/core/constants.hpp"
 #include "cbm/error.hpp"
 #include "core_mesh.hpp"
+#include "geom_tolerance.hpp"
 #include "polyline.hpp"
 
 namespace cbm::section::detail {
@@ -55,13 +57,17 @@ struct Disc {
 // Crossing of segments [a, b] and [c, d] at a + t (b - a) = c + u (d - c), both in [0, 1] up to
 // rounding; parallel segments do not cross here (a circle polygon is never collinear with an edge
 // over a length, and touching end points are caught by the vertex tests).
+// Relative rounding of the crossing parameters (the cross products of a few coordinates of the
+// section's size): a sine of 1e-12 is parallel, and parameters within 1e-12 of [0, 1] are on it.
+constexpr double kCrossingRounding = 1e-12;
+
 bool crossing(const Vector2d& a, const Vector2d& b, const Vector2d& c, const Vector2d& d, double& t, double& u) {
   const Vector2d r = b - a, q = d - c, ac = c - a;
   const double denom = r.x() * q.y() - r.y() * q.x();
-  if (std::abs(denom) <= 1e-12 * r.norm() * q.norm()) return false;
+  if (std::abs(denom) <= kCrossingRounding * r.norm() * q.norm()) return false;
   t = (ac.x() * q.y() - ac.y() * q.x()) / denom;
   u = (ac.x() * r.y() - ac.y() * r.x()) / denom;
-  const double e = 1e-12;
+  const double e = kCrossingRounding;
   return t >= -e && t <= 1.0 + e && u >= -e && u <= 1.0 + e;
 }
 
@@ -73,7 +79,7 @@ double polygon_area(const std::vector<int>& poly, const std::vector<Vector2d>& p
 
 double distance_to_segment(const Vector2d& q, const Vector2d& a, const Vector2d& b) {
   const Vector2d ab = b - a;
-  const double t = std::clamp((q - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+  const double t = std::clamp((q - a).dot(ab) / std::max(ab.squaredNorm(), kTinyPositive), 0.0, 1.0);
   return (a + t * ab - q).norm();
 }
 
@@ -92,218 +98,276 @@ bool touches(const std::vector<int>& poly, const std::vector<Vector2d>& pos, con
   return false;
 }
 
-}  // namespace
+// Crossings of a segment: (parameter along it, node) pairs.
+using Cuts = std::vector<std::pair<double, int>>;
 
-void overlay_disc(const DiscOverlay& in, NodeStore& store, PolygonSet& polys, const std::string& source) {
-  const std::vector<Vector2d>& pos = store.pos;
-  Disc d;
-  d.p = in.circle;
-  if (signed_area(d.p) < 0.0) std::reverse(d.p.begin(), d.p.end());
-  d.lo = d.hi = d.p[0];
-  for (const auto& q : d.p) d.lo = d.lo.cwiseMin(q), d.hi = d.hi.cwiseMax(q);
-  d.eps = 1e-9 * (d.hi - d.lo).norm();
-  const std::size_t np = d.p.size();
+/// overlay_disc's phases over one disc and one polygon set: the patch of polygons it touches, the
+/// roles of the patch's edges, the crossings with the circle, the constraints and points of the new
+/// triangulation, the triangles with their attributes, and the patch replaced.
+class DiscCut {
+ public:
+  DiscCut(const DiscOverlay& in, NodeStore& store, PolygonSet& polys, const std::string& source)
+      : in_(in), store_(store), polys_(polys), pos_(store.pos), source_(source) {}
 
-  std::vector<int> patch;  // indices of the polygons the disc touches
-  for (std::size_t k = 0; k < polys.nodes.size(); ++k)
-    if (touches(polys.nodes[k], pos, d)) patch.push_back(static_cast<int>(k));
-  if (patch.empty()) throw InputError(source, "section.trim_mass", "the disc lies outside the section");
-  double patch_area = 0.0;
-  for (int k : patch) patch_area += polygon_area(polys.nodes[k], pos);
+  void run() {
+    make_disc();
+    find_patch();
+    classify_edges();
+    place_disc_nodes();
+    cut_edges();
+    build_constraints();
+    collect_points();
+    PolygonSet added = triangulate_patch();
+    replace_patch(std::move(added));
+  }
 
+ private:
   // Edges of the patch: shared by two patch polygons (inside the patch) or by one (its boundary:
   // conformity makes an edge that meets the disc belong to patch polygons on both sides, so a
   // boundary edge that meets the disc is a boundary of the section, kept whole). An inside edge
   // between polygons of one region with the same angles (core triangles, one ply's cells) is free:
   // the triangulation may drop it, which spares the slivers its crossings with the circle would make.
   enum class Role { Boundary, Interface, Free };
-  std::map<std::pair<int, int>, Role> edge_role;
-  {
-    std::map<std::pair<int, int>, int> first;  // edge -> first patch polygon seen with it
-    for (int k : patch) {
-      const auto& poly = polys.nodes[k];
+  using Edge = std::pair<int, int>;  // node indices, smaller first
+
+  void make_disc() {
+    d_.p = in_.circle;
+    if (signed_area(d_.p) < 0.0) std::reverse(d_.p.begin(), d_.p.end());
+    d_.lo = d_.hi = d_.p[0];
+    for (const auto& q : d_.p) d_.lo = d_.lo.cwiseMin(q), d_.hi = d_.hi.cwiseMax(q);
+    d_.eps = GeomTolerance::of_size((d_.hi - d_.lo).norm()).length;
+    np_ = d_.p.size();
+  }
+
+  void find_patch() {
+    for (std::size_t k = 0; k < polys_.nodes.size(); ++k)
+      if (touches(polys_.nodes[k], pos_, d_)) patch_.push_back(static_cast<int>(k));
+    if (patch_.empty()) throw InputError(source_, "section.trim_mass", "the disc lies outside the section");
+    for (int k : patch_) patch_area_ += polygon_area(polys_.nodes[k], pos_);
+  }
+
+  void classify_edges() {
+    std::map<Edge, int> first;  // edge -> first patch polygon seen with it
+    for (int k : patch_) {
+      const auto& poly = polys_.nodes[k];
       for (std::size_t i = 0; i < poly.size(); ++i) {
-        const std::pair<int, int> e{std::min(poly[i], poly[(i + 1) % poly.size()]),
-                                    std::max(poly[i], poly[(i + 1) % poly.size()])};
+        const Edge e{std::min(poly[i], poly[(i + 1) % poly.size()]), std::max(poly[i], poly[(i + 1) % poly.size()])};
         const auto [it, fresh] = first.emplace(e, k);
         if (fresh) {
-          edge_role[e] = Role::Boundary;
+          role_[e] = Role::Boundary;
           continue;
         }
         const int o = it->second;
         const bool same =
-            polys.region[o] == polys.region[k] && polys.theta1[o] == polys.theta1[k] && polys.theta3[o] == polys.theta3[k];
-        edge_role[e] = same ? Role::Free : Role::Interface;
+            polys_.region[o] == polys_.region[k] && polys_.theta1[o] == polys_.theta1[k] && polys_.theta3[o] == polys_.theta3[k];
+        role_[e] = same ? Role::Free : Role::Interface;
       }
     }
+    for (const auto& [e, role] : role_)
+      if (role != Role::Free) held_.insert(e.first), held_.insert(e.second);
   }
-  std::set<int> held;  // nodes at the end of a boundary or interface edge: never dropped
-  for (const auto& [e, role] : edge_role)
-    if (role != Role::Free) held.insert(e.first), held.insert(e.second);
-  auto inside_patch = [&](const Vector2d& q) {
-    for (int k : patch)
-      if (inside_polygon(polys.nodes[k], pos, q)) return true;
+
+  bool inside_patch(const Vector2d& q) const {
+    for (int k : patch_)
+      if (inside_polygon(polys_.nodes[k], pos_, q)) return true;
     return false;
-  };
+  }
 
-  // Disc vertices become nodes; one that falls on a patch node is that node.
-  std::vector<int> disc_node(np, -1);
-  for (std::size_t j = 0; j < np; ++j) {
-    for (const auto& [e, role] : edge_role)
-      for (int v : {e.first, e.second})
-        if (disc_node[j] < 0 && (pos[v] - d.p[j]).norm() <= d.eps) disc_node[j] = v;
-    if (disc_node[j] < 0) {
-      disc_node[j] = store.add(d.p[j]);
+  /// Disc vertices become nodes; one that falls on a patch node is that node.
+  void place_disc_nodes() {
+    disc_node_.assign(np_, -1);
+    for (std::size_t j = 0; j < np_; ++j) {
+      for (const auto& [e, role] : role_)
+        for (int v : {e.first, e.second})
+          if (disc_node_[j] < 0 && (pos_[v] - d_.p[j]).norm() <= d_.eps) disc_node_[j] = v;
+      if (disc_node_[j] < 0) disc_node_[j] = store_.add(d_.p[j]);
     }
   }
 
-  // Crossings of patch edges and disc edges, as (parameter, node) on both.
-  std::map<std::pair<int, int>, std::vector<std::pair<double, int>>> edge_cuts;
-  std::vector<std::vector<std::pair<double, int>>> disc_cuts(np);
-  for (const auto& [e, role] : edge_role) {
-    if (role == Role::Free) continue;
-    auto& cuts = edge_cuts[e];
-    const Vector2d a = pos[e.first], b = pos[e.second];
-    for (std::size_t j = 0; j < np; ++j) {
-      const std::size_t j1 = (j + 1) % np;
-      double t, u;
-      if (!crossing(a, b, d.p[j], d.p[j1], t, u)) continue;
-      const double len_e = (b - a).norm(), len_d = (d.p[j1] - d.p[j]).norm();
-      int node;
-      if (u * len_d <= d.eps)
-        node = disc_node[j];
-      else if ((1.0 - u) * len_d <= d.eps)
-        node = disc_node[j1];
-      else if (t * len_e <= d.eps)
-        node = e.first;
-      else if ((1.0 - t) * len_e <= d.eps)
-        node = e.second;
-      else {
-        node = store.add(a + t * (b - a));
+  /// Crossings of the patch's kept edges with the disc's edges, as (parameter, node) on both; a
+  /// crossing within the tolerance of an end is that end.
+  void cut_edges() {
+    disc_cuts_.assign(np_, {});
+    for (const auto& [e, role] : role_) {
+      if (role == Role::Free) continue;
+      Cuts& cuts = edge_cuts_[e];
+      const Vector2d a = pos_[e.first], b = pos_[e.second];
+      for (std::size_t j = 0; j < np_; ++j) {
+        const std::size_t j1 = (j + 1) % np_;
+        double t, u;
+        if (!crossing(a, b, d_.p[j], d_.p[j1], t, u)) continue;
+        const double len_e = (b - a).norm(), len_d = (d_.p[j1] - d_.p[j]).norm();
+        int node;
+        if (u * len_d <= d_.eps)
+          node = disc_node_[j];
+        else if ((1.0 - u) * len_d <= d_.eps)
+          node = disc_node_[j1];
+        else if (t * len_e <= d_.eps)
+          node = e.first;
+        else if ((1.0 - t) * len_e <= d_.eps)
+          node = e.second;
+        else
+          node = store_.add(a + t * (b - a));
+        cuts.emplace_back(t, node);
+        disc_cuts_[j].emplace_back(u, node);
       }
-      cuts.emplace_back(t, node);
-      disc_cuts[j].emplace_back(u, node);
     }
   }
 
-  // Constraints: patch edges outside the disc (boundary edges whole) and the disc inside the patch.
-  std::vector<std::array<int, 2>> pieces;
-  auto add_pieces = [&](int a, int b, std::vector<std::pair<double, int>> cuts, bool keep_inside_disc) {
+  /// The pieces of segment a-b between its cuts, those outside the disc (all with keep_inside_disc).
+  void add_pieces(int a, int b, Cuts cuts, bool keep_inside_disc) {
     cuts.emplace_back(0.0, a);
     cuts.emplace_back(1.0, b);
     std::sort(cuts.begin(), cuts.end());
     for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
       const int u = cuts[i].second, v = cuts[i + 1].second;
       if (u == v) continue;
-      const Vector2d mid = 0.5 * (pos[u] + pos[v]);
-      if (keep_inside_disc || !d.strictly_inside(mid)) pieces.push_back({u, v});
+      const Vector2d mid = 0.5 * (pos_[u] + pos_[v]);
+      if (keep_inside_disc || !d_.strictly_inside(mid)) pieces_.push_back({u, v});
     }
-  };
-  for (const auto& [e, role] : edge_role)
-    if (role != Role::Free) add_pieces(e.first, e.second, edge_cuts[e], role == Role::Boundary);
-  for (std::size_t j = 0; j < np; ++j) {
-    const std::size_t before = pieces.size();
-    add_pieces(disc_node[j], disc_node[(j + 1) % np], disc_cuts[j], true);
-    // Disc pieces outside the material (beyond the outer curve, in a hollow cavity) are dropped.
-    pieces.erase(std::remove_if(pieces.begin() + static_cast<std::ptrdiff_t>(before), pieces.end(),
-                                [&](const std::array<int, 2>& s) { return !inside_patch(0.5 * (pos[s[0]] + pos[s[1]])); }),
-                 pieces.end());
   }
 
-  // Points: the ends of the constraints, the patch nodes outside the disc, and a triangular lattice
-  // of spacing `size` inside the disc kept size/2 clear of every constraint (a bare circle polygon
-  // would triangulate into a fan of slivers).
-  std::vector<int> nodes;
-  std::set<int> seen;
-  auto use = [&](int v) {
-    if (seen.insert(v).second) nodes.push_back(v);
-  };
-  const double h = in.size;
-  for (const auto& s : pieces) use(s[0]), use(s[1]);
-  // A node only on free edges is dropped inside the disc and close to it (a third of an element):
-  // kept, it would pin a sliver against the circle.
-  auto near_circle = [&](const Vector2d& q) {
-    for (std::size_t j = 0; j < np; ++j)
-      if (distance_to_segment(q, d.p[j], d.p[(j + 1) % np]) < h / 3.0) return true;
-    return false;
-  };
-  for (const auto& [e, role] : edge_role)
-    for (int v : {e.first, e.second})
-      if (!d.strictly_inside(pos[v]) && (held.count(v) || !near_circle(pos[v]))) use(v);
-  if (h > 0.0) {
-    const Vector2d centre = 0.5 * (d.lo + d.hi);
+  /// Constraints: patch edges outside the disc (boundary edges whole) and the disc inside the patch.
+  void build_constraints() {
+    for (const auto& [e, role] : role_)
+      if (role != Role::Free) add_pieces(e.first, e.second, edge_cuts_[e], role == Role::Boundary);
+    for (std::size_t j = 0; j < np_; ++j) {
+      const std::size_t before = pieces_.size();
+      add_pieces(disc_node_[j], disc_node_[(j + 1) % np_], disc_cuts_[j], true);
+      // Disc pieces outside the material (beyond the outer curve, in a hollow cavity) are dropped.
+      pieces_.erase(
+          std::remove_if(pieces_.begin() + static_cast<std::ptrdiff_t>(before), pieces_.end(),
+                         [&](const std::array<int, 2>& sg) { return !inside_patch(0.5 * (pos_[sg[0]] + pos_[sg[1]])); }),
+          pieces_.end());
+    }
+  }
+
+  void use(int v) {
+    if (seen_.insert(v).second) nodes_.push_back(v);
+  }
+
+  /// Points: the ends of the constraints, the patch nodes outside the disc, and a triangular lattice
+  /// of spacing `size` inside the disc kept size/2 clear of every constraint (a bare circle polygon
+  /// would triangulate into a fan of slivers).
+  void collect_points() {
+    const double h = in_.size;
+    for (const auto& sg : pieces_) use(sg[0]), use(sg[1]);
+    // A node only on free edges is dropped inside the disc and close to it (a third of an element):
+    // kept, it would pin a sliver against the circle.
+    auto near_circle = [&](const Vector2d& q) {
+      for (std::size_t j = 0; j < np_; ++j)
+        if (distance_to_segment(q, d_.p[j], d_.p[(j + 1) % np_]) < h / 3.0) return true;
+      return false;
+    };
+    for (const auto& [e, role] : role_)
+      for (int v : {e.first, e.second})
+        if (!d_.strictly_inside(pos_[v]) && (held_.count(v) || !near_circle(pos_[v]))) use(v);
+    if (h > 0.0) add_lattice(h);
+  }
+
+  void add_lattice(double h) {
+    const Vector2d centre = 0.5 * (d_.lo + d_.hi);
     const double dy = h * std::sqrt(3.0) / 2.0;
-    const long rows = static_cast<long>(0.5 * (d.hi.y() - d.lo.y()) / dy) + 1;
-    const long cols = static_cast<long>(0.5 * (d.hi.x() - d.lo.x()) / h) + 1;
+    const long rows = static_cast<long>(0.5 * (d_.hi.y() - d_.lo.y()) / dy) + 1;
+    const long cols = static_cast<long>(0.5 * (d_.hi.x() - d_.lo.x()) / h) + 1;
     for (long r = -rows; r <= rows; ++r)
       for (long c = -cols; c <= cols; ++c) {
         const Vector2d q = centre + Vector2d((c + 0.5 * (std::abs(r) % 2)) * h, r * dy);
-        if (!d.strictly_inside(q) || !inside_patch(q)) continue;
+        if (!d_.strictly_inside(q) || !inside_patch(q)) continue;
         bool clear = true;
-        for (const auto& s : pieces) clear = clear && distance_to_segment(q, pos[s[0]], pos[s[1]]) >= 0.5 * h;
-        if (!clear) continue;
-        use(store.add(q));
+        for (const auto& sg : pieces_) clear = clear && distance_to_segment(q, pos_[sg[0]], pos_[sg[1]]) >= 0.5 * h;
+        if (clear) use(store_.add(q));
       }
   }
 
-  std::vector<Vector2d> pts;
-  std::map<int, int> local;
-  for (int v : nodes) local.emplace(v, static_cast<int>(pts.size())), pts.push_back(pos[v]);
-  std::vector<std::array<int, 2>> cons;
-  for (const auto& s : pieces) cons.push_back({local[s[0]], local[s[1]]});
-  const Triangulation tri = triangulate(pts, cons);
-  for (const auto& q : tri.extra) nodes.push_back(store.add(q));
+  /// Each triangle takes the attributes of the polygon around its centroid, or the trim mass inside
+  /// the disc; triangles outside every patch polygon (convex-hull fill) are dropped. The triangles
+  /// must cover the patch exactly: anything else would silently change areas.
+  PolygonSet triangulate_patch() {
+    std::vector<Vector2d> pts;
+    std::map<int, int> local;
+    for (int v : nodes_) local.emplace(v, static_cast<int>(pts.size())), pts.push_back(pos_[v]);
+    std::vector<std::array<int, 2>> cons;
+    for (const auto& sg : pieces_) cons.push_back({local[sg[0]], local[sg[1]]});
+    const Triangulation tri = triangulate(pts, cons);
+    for (const auto& q : tri.extra) nodes_.push_back(store_.add(q));
 
-  // Each triangle takes the attributes of the polygon around its centroid, or the trim mass inside
-  // the disc; triangles outside every patch polygon (convex-hull fill) are dropped.
-  PolygonSet added;
-  double added_area = 0.0, trim_area = 0.0;
-  for (const auto& t : tri.triangles) {
-    std::vector<int> poly{nodes[t[0]], nodes[t[1]], nodes[t[2]]};
-    const double a = polygon_area(poly, pos);
-    // Rounding puts a crossing on a boundary edge a hair outside it; the hull then closes the
-    // gap with a zero-area triangle. Those are not material.
-    double longest = 0.0;
-    for (int i = 0; i < 3; ++i) longest = std::max(longest, (pos[poly[(i + 1) % 3]] - pos[poly[i]]).squaredNorm());
-    if (!(a > 1e-10 * longest)) continue;
-    const Vector2d g = (pos[poly[0]] + pos[poly[1]] + pos[poly[2]]) / 3.0;
-    int owner = -1;
-    for (int k : patch)
-      if (owner < 0 && inside_polygon(polys.nodes[k], pos, g)) owner = k;
-    if (owner < 0) continue;
-    const bool trim = d.strictly_inside(g);
-    added.nodes.push_back(poly);
-    added.region.push_back(trim ? in.region : polys.region[owner]);
-    added.theta1.push_back(trim ? in.theta1 : polys.theta1[owner]);
-    added.theta3.push_back(trim ? 0.0 : polys.theta3[owner]);
-    added_area += a;
-    if (trim) trim_area += a;
+    PolygonSet added;
+    double added_area = 0.0, trim_area = 0.0;
+    for (const auto& t : tri.triangles) {
+      std::vector<int> poly{nodes_[t[0]], nodes_[t[1]], nodes_[t[2]]};
+      const double a = polygon_area(poly, pos_);
+      // Rounding puts a crossing on a boundary edge a hair outside it; the hull then closes the
+      // gap with a zero-area triangle (below kSliverArea times its longest edge squared). Those are
+      // not material.
+      double longest = 0.0;
+      for (int i = 0; i < 3; ++i) longest = std::max(longest, (pos_[poly[(i + 1) % 3]] - pos_[poly[i]]).squaredNorm());
+      if (!(a > kSliverArea * longest)) continue;
+      const Vector2d g = (pos_[poly[0]] + pos_[poly[1]] + pos_[poly[2]]) / 3.0;
+      int owner = -1;
+      for (int k : patch_)
+        if (owner < 0 && inside_polygon(polys_.nodes[k], pos_, g)) owner = k;
+      if (owner < 0) continue;
+      const bool trim = d_.strictly_inside(g);
+      added.nodes.push_back(poly);
+      added.region.push_back(trim ? in_.region : polys_.region[owner]);
+      added.theta1.push_back(trim ? in_.theta1 : polys_.theta1[owner]);
+      added.theta3.push_back(trim ? 0.0 : polys_.theta3[owner]);
+      added_area += a;
+      if (trim) trim_area += a;
+    }
+    if (!(trim_area > 0.0))
+      throw InputError(source_, "section.trim_mass", "the disc overlaps no material (it lies in a hollow cavity)");
+    if (std::abs(added_area - patch_area_) > GeomTolerance::kRelative * patch_area_)
+      throw InputError(source_, "section.trim_mass",
+                       "cutting the disc into the mesh failed (patch area " + std::to_string(patch_area_) + " m^2, triangles " +
+                           std::to_string(added_area) + " m^2); move or resize the trim mass slightly");
+    return added;
   }
-  if (!(trim_area > 0.0))
-    throw InputError(source, "section.trim_mass", "the disc overlaps no material (it lies in a hollow cavity)");
-  // The re-triangulation must cover the patch exactly; anything else would silently change areas.
-  if (std::abs(added_area - patch_area) > 1e-9 * patch_area)
-    throw InputError(source, "section.trim_mass",
-                     "cutting the disc into the mesh failed (patch area " + std::to_string(patch_area) + " m^2, triangles " +
-                         std::to_string(added_area) + " m^2); move or resize the trim mass slightly");
 
-  PolygonSet out;
-  std::vector<bool> drop(polys.nodes.size(), false);
-  for (int k : patch) drop[k] = true;
-  for (std::size_t k = 0; k < polys.nodes.size(); ++k) {
-    if (drop[k]) continue;
-    out.nodes.push_back(std::move(polys.nodes[k]));
-    out.region.push_back(polys.region[k]);
-    out.theta1.push_back(polys.theta1[k]);
-    out.theta3.push_back(polys.theta3[k]);
+  void replace_patch(PolygonSet added) {
+    PolygonSet out;
+    std::vector<bool> drop(polys_.nodes.size(), false);
+    for (int k : patch_) drop[k] = true;
+    auto append = [&](PolygonSet& from, std::size_t k) {
+      out.nodes.push_back(std::move(from.nodes[k]));
+      out.region.push_back(from.region[k]);
+      out.theta1.push_back(from.theta1[k]);
+      out.theta3.push_back(from.theta3[k]);
+    };
+    for (std::size_t k = 0; k < polys_.nodes.size(); ++k)
+      if (!drop[k]) append(polys_, k);
+    for (std::size_t k = 0; k < added.nodes.size(); ++k) append(added, k);
+    polys_ = std::move(out);
   }
-  for (std::size_t k = 0; k < added.nodes.size(); ++k) {
-    out.nodes.push_back(std::move(added.nodes[k]));
-    out.region.push_back(added.region[k]);
-    out.theta1.push_back(added.theta1[k]);
-    out.theta3.push_back(added.theta3[k]);
-  }
-  polys = std::move(out);
+
+  // A triangle whose area is below this fraction of its longest edge squared is a rounding sliver
+  // (its height 1e-10 of that edge; real elements are above 1e-3).
+  static constexpr double kSliverArea = 1e-10;
+
+  const DiscOverlay& in_;
+  NodeStore& store_;
+  PolygonSet& polys_;
+  const std::vector<Vector2d>& pos_;
+  const std::string& source_;
+  Disc d_;
+  std::size_t np_ = 0;
+  std::vector<int> patch_;  // indices of the polygons the disc touches
+  double patch_area_ = 0.0;
+  std::map<Edge, Role> role_;
+  std::set<int> held_;  // nodes at the end of a boundary or interface edge: never dropped
+  std::vector<int> disc_node_;
+  std::map<Edge, Cuts> edge_cuts_;
+  std::vector<Cuts> disc_cuts_;
+  std::vector<std::array<int, 2>> pieces_;
+  std::vector<int> nodes_;
+  std::set<int> seen_;
+};
+
+}  // namespace
+
+void overlay_disc(const DiscOverlay& in, NodeStore& store, PolygonSet& polys, const std::string& source) {
+  DiscCut(in, store, polys, source).run();
 }
 
 }  // namespace cbm::section::detail

@@ -10,7 +10,7 @@ def test_airfoil_equals_cli(tmp_path):
     run_cli("airfoil", "naca0012", "--mach", 0.3, "--alpha", "10:10", "--k", 0.1, "-o", tmp_path)
     doc = load_json(tmp_path / "airfoil.json")
     d = cbm.airfoil("naca0012", mach=0.3, alpha=(10, 10), k=0.1)
-    assert sorted(d) == sorted(["mach", "k", "alpha_deg", "cl", "cd", "cm", "cn", "cc", "static"])
+    assert sorted(d) == sorted(["mach", "k", "alpha_deg", "cl", "cd", "cm", "cn", "cc", "static", "units"])
     assert d == doc
     # Dynamic stall in kind (VALIDATION.md F): the normal force beyond the static maximum, a nose-down peak.
     assert max(d["cn"]) > max(d["static"]["cl"])

@@ -24,8 +24,8 @@ json() {  # json FILE EXPRESSION: prints the value of a Python expression over t
 "$cbm" airfoil naca0012 --mach 0.3 --alpha 10:10 --k 0.1 -o "$tmp/lb" > "$tmp/stdout" 2> "$tmp/stderr"
 check "leishman_beddoes exits 0" test $? -eq 0
 check "no warnings" test ! -s "$tmp/stderr"
-check "airfoil.json: exactly the keys of FORMATS.md" test "$(json "$tmp/lb/airfoil.json" \
-  "int(sorted(d) == sorted(['mach','k','alpha_deg','cl','cd','cm','cn','cc','static']) and sorted(d['static']) == sorted(['alpha_deg','cl','cd','cm']))")" -eq 1
+check "airfoil.json: the keys of FORMATS.md and units" test "$(json "$tmp/lb/airfoil.json" \
+  "int(sorted(d) == sorted(['mach','k','alpha_deg','cl','cd','cm','cn','cc','static','units']) and sorted(d['static']) == sorted(['alpha_deg','cl','cd','cm']))")" -eq 1
 check "loops of one cycle, equal lengths" test "$(json "$tmp/lb/airfoil.json" \
   "int(len(set(len(d[k]) for k in ['alpha_deg','cl','cd','cm','cn','cc'])) == 1 and len(d['alpha_deg']) == 720)")" -eq 1
 check "static curves of equal lengths" test "$(json "$tmp/lb/airfoil.json" "int(len(set(len(v) for v in d['static'].values())) == 1)")" -eq 1

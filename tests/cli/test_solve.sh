@@ -19,7 +19,7 @@ check() {  # check NAME CONDITION...
 "$cbm" solve "$src/examples/cus_box_m15.sg" -o "$tmp/out.json" > "$tmp/stdout" 2> "$tmp/stderr"
 check "solve exits 0" test $? -eq 0
 for key in name area mass_per_length mass_matrix mass_center classical_stiffness timoshenko_stiffness \
-           tension_center shear_center principal_inertia_angle_deg mesh; do
+           tension_center shear_center principal_inertia_angle_deg mesh units; do
   check "json has $key" grep -q "\"$key\"" "$tmp/out.json"
 done
 check "prints the Timoshenko matrix" grep -q "Timoshenko stiffness" "$tmp/stdout"

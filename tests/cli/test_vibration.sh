@@ -29,6 +29,7 @@ check "vibration: no warnings" test ! -s "$tmp/stderr"
 for key in rpm harmonics points pilot_seat accel_g cos sin amplitude phase_deg modal_contributions mode freq_hz; do
   check "vibration.json has $key" grep -q "\"$key\"" "$tmp/v/vibration.json"
 done
+check "vibration.json has units" test "$(json "$tmp/v/vibration.json" "int(d['units']['accel_g'].startswith('g') and d['units']['rpm'] == 'rev/min')")" -eq 1
 check "rpm and harmonics" test "$(json "$tmp/v/vibration.json" "int(d['rpm'] == 387 and d['harmonics'] == [3])")" -eq 1
 check "amplitude is |cos, sin|" test "$(json "$tmp/v/vibration.json" \
   "int(all(abs(math.hypot(c['cos'], c['sin']) - c['amplitude']) < 1e-15 for c in d['points']['pilot_seat']['3']['accel_g'].values()))")" -eq 1

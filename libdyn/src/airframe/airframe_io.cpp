@@ -119,6 +119,14 @@ std::string vibration_json(const VibrationResult& r, int indent) {
   j["rotor_mass_kg"] = r.rotor_mass_kg;
   if (std::isfinite(r.modes.hub_apparent_mass_kg)) j["hub_apparent_mass_kg"] = r.modes.hub_apparent_mass_kg;
   j["modes"] = modes_json(r);
+  j["units"] = {{"rpm", "rev/min"},
+                {"accel_g", "g (g_m_s2 = 9.80665 m/s^2), airframe frame; a cos(n psi) + b sin(n psi), phase_deg [deg]"},
+                {"angular_accel_rad_s2", "rad/s^2"},
+                {"modal_contributions", "g"},
+                {"freq_hz", "Hz"},
+                {"rotor_mass_kg", "kg"},
+                {"hub_apparent_mass_kg", "kg"},
+                {"damping", "- (critical damping ratio)"}};
   return j.dump(indent);
 }
 

@@ -55,7 +55,7 @@ struct AirfoilRun {
 /// airfoil run with leishman_beddoes.
 AirfoilRun run_pitching_airfoil(const PitchingAirfoilSpec& spec);
 
-/// The airfoil.json document of FORMATS.md section 11, exactly its keys.
+/// The airfoil.json document of FORMATS.md section 11: its keys, and `units`.
 std::string airfoil_json(const AirfoilRun& run, int indent = 1);
 /// airfoil_loops.svg: cl, cd, cm (and cn, cc, separation point) against alpha, the loop's upstroke and
 /// downstroke beside the static curve.
