@@ -9,6 +9,7 @@
 #include "cbm/dyn/fanplot.hpp"
 #include "cbm/error.hpp"
 #include "cbm/mc/stage.hpp"
+#include "cbm/rotor/rotor_analysis.hpp"
 
 namespace cbm::mc {
 namespace {
@@ -46,19 +47,18 @@ class SectionsStage : public Stage {
 // to nominal, and frequency_hz at every speed of the sweep (for the fan plot with bands).
 class FanplotStage : public Stage {
  public:
-  explicit FanplotStage(const dyn::RotorModel& rotor) {
-    options_.speeds_rpm = dyn::sweep_speeds_rpm(rotor);
+  explicit FanplotStage(const dyn::RotorModel& rotor) : speeds_rpm_(dyn::sweep_speeds_rpm(rotor)) {
     options_.modes = rotor.fanplot.modes;
     options_.problem = dyn::EigenProblem::Gyroscopic;
     options_.steady = dyn::SteadyModel::Nonlinear;
-    options_.mesh.elements = 40;
+    options_.elements = 40;
   }
   StageKind kind() const override { return StageKind::Fanplot; }
   void run(const SampleModel& m, Outputs& out) const override {
     // Dissimilar blades (per-blade draws): the fan plot of blade 1, as the flight's series are.
     dyn::RotorModel first = m.rotor;
     if (!first.differences.empty()) first.blade = dyn::blade_of(first, 0), first.differences.clear();
-    const dyn::FanPlot fp = dyn::compute_fanplot(first, options_);
+    const dyn::FanPlot fp = rotor::analyse_fanplot(first, speeds_rpm_, options_).fanplot;
     std::size_t nom = 0;
     for (std::size_t k = 1; k < fp.speeds_rpm.size(); ++k)
       if (std::abs(fp.speeds_rpm[k] - fp.nominal_rpm) < std::abs(fp.speeds_rpm[nom] - fp.nominal_rpm)) nom = k;
@@ -72,7 +72,8 @@ class FanplotStage : public Stage {
   }
 
  private:
-  dyn::FanPlotOptions options_;
+  std::vector<double> speeds_rpm_;
+  rotor::RotorModesOptions options_;
 };
 
 /// Hover at one thrust: the rotor file's first hover thrust target; else the weight of its
@@ -80,7 +81,7 @@ class FanplotStage : public Stage {
 /// of its hover sweep. Outputs `hover/...`.
 class HoverStage : public Stage {
  public:
-  HoverStage(const Baseline& b, const std::string& study) : in_(inputs(b, study, "hover")) {
+  HoverStage(const Baseline& b, const std::string& study) : in_(inputs(b, study, "hover")), source_(b.rotor_file.string()) {
     const dyn::RotorModel& rotor = b.rotor;
     const double Omega = rotor.nominal_rpm * 2.0 * std::numbers::pi / 60.0, R = rotor.blade.radius;
     const double ts = in_.aero.air.density * std::numbers::pi * R * R * (Omega * R) * (Omega * R);
@@ -97,7 +98,7 @@ class HoverStage : public Stage {
   }
   StageKind kind() const override { return StageKind::Hover; }
   void run(const SampleModel& m, Outputs& out) const override {
-    const dyn::HoverResult h = dyn::analyse_hover(m.rotor, in_, spec_);
+    const dyn::HoverResult h = rotor::analyse_hover(m.rotor, in_, spec_, {}, source_);
     const dyn::HoverPoint& p = h.points.front();
     if (!p.converged) throw NumericalError("hover: the collective did not converge");
     out.emplace_back("hover/collective_deg", p.collective_deg);
@@ -117,6 +118,7 @@ class HoverStage : public Stage {
 
  private:
   const dyn::AeroelasticInputs& in_;
+  std::string source_;  // the rotor file, for messages
   dyn::HoverSpec spec_;
 };
 
@@ -137,16 +139,16 @@ constexpr double kStudyUnsteadyTolerance = 1e-6;
 
 class FlightStage : public Stage {
  public:
-  FlightStage(const Baseline& b, const std::string& study) : in_(inputs(b, study, "flight")) {
+  FlightStage(const Baseline& b, const std::string& study) : in_(inputs(b, study, "flight")), source_(b.rotor_file.string()) {
     if (!b.flight) throw InputError(study, "stages", "flight needs the rotor file's flight block");
     spec_ = *b.flight;
     options_.unsteady_tolerance = kStudyUnsteadyTolerance;
-    const dyn::FlightResult base = dyn::analyse_flight(b.rotor, in_, spec_, options_);
+    const dyn::FlightResult base = rotor::analyse_flight(b.rotor, in_, spec_, options_, source_);
     if (base.converged) options_.start = base.start;  // else every sample starts afresh
   }
   StageKind kind() const override { return StageKind::Flight; }
   void run(const SampleModel& m, Outputs& out) const override {
-    const dyn::FlightResult f = dyn::analyse_flight(m.rotor, in_, spec_, options_);
+    const dyn::FlightResult f = rotor::analyse_flight(m.rotor, in_, spec_, options_, source_);
     if (!f.converged) {
       // Say which part failed: the trim, or (trim met) the unsteady sections' increments.
       if (f.unsteady != aero::UnsteadyModel::QuasiSteady && f.unsteady_change > options_.unsteady_tolerance)
@@ -185,6 +187,7 @@ class FlightStage : public Stage {
 
  private:
   const dyn::AeroelasticInputs& in_;
+  std::string source_;  // the rotor file, for messages
   dyn::FlightSpec spec_;
   dyn::AeroelasticOptions options_;
 };

@@ -46,18 +46,26 @@ const dyn::AeroelasticInputs& aeroelastic_inputs(const RotorAnalysis& r, const s
   return *r.aeroelastic;
 }
 
+dyn::HoverResult analyse_hover(const dyn::RotorModel& rotor, const dyn::AeroelasticInputs& in, const dyn::HoverSpec& spec,
+                               const dyn::AeroelasticOptions& o, const std::string& source) {
+  check_hover_spec(spec, source);
+  check_aeroelastic_options(o, rotor, source);
+  return dyn::analyse_hover(rotor, in, spec, o);
+}
+
+dyn::FlightResult analyse_flight(const dyn::RotorModel& rotor, const dyn::AeroelasticInputs& in, const dyn::FlightSpec& spec,
+                                 const dyn::AeroelasticOptions& o, const std::string& source) {
+  check_flight_spec(spec, source);
+  check_aeroelastic_options(o, rotor, source);
+  return dyn::analyse_flight(rotor, in, spec, o);
+}
+
 dyn::HoverResult analyse_hover(const RotorAnalysis& r, const dyn::HoverSpec& spec, const dyn::AeroelasticOptions& o) {
-  const dyn::AeroelasticInputs& in = aeroelastic_inputs(r, "hover");
-  check_hover_spec(spec, r.file.string());
-  check_aeroelastic_options(o, r.rotor, r.file.string());
-  return dyn::analyse_hover(r.rotor, in, spec, o);
+  return analyse_hover(r.rotor, aeroelastic_inputs(r, "hover"), spec, o, r.file.string());
 }
 
 dyn::FlightResult analyse_flight(const RotorAnalysis& r, const dyn::FlightSpec& spec, const dyn::AeroelasticOptions& o) {
-  const dyn::AeroelasticInputs& in = aeroelastic_inputs(r, "flight");
-  check_flight_spec(spec, r.file.string());
-  check_aeroelastic_options(o, r.rotor, r.file.string());
-  return dyn::analyse_flight(r.rotor, in, spec, o);
+  return analyse_flight(r.rotor, aeroelastic_inputs(r, "flight"), spec, o, r.file.string());
 }
 
 dyn::ManoeuvreResult analyse_manoeuvre(const RotorAnalysis& r, const dyn::FlightSpec& flight, const dyn::ManoeuvreSpec& manoeuvre,

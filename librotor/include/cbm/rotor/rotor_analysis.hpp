@@ -41,6 +41,12 @@ dyn::HoverResult analyse_hover(const RotorAnalysis& rotor, const dyn::HoverSpec&
                                const dyn::AeroelasticOptions& options = {});
 dyn::FlightResult analyse_flight(const RotorAnalysis& rotor, const dyn::FlightSpec& spec,
                                  const dyn::AeroelasticOptions& options = {});
+/// The same for a rotor and aerodynamics built elsewhere (a Monte-Carlo sample's): the same checks,
+/// messages naming `source`.
+dyn::HoverResult analyse_hover(const dyn::RotorModel& rotor, const dyn::AeroelasticInputs& in, const dyn::HoverSpec& spec,
+                               const dyn::AeroelasticOptions& options, const std::string& source);
+dyn::FlightResult analyse_flight(const dyn::RotorModel& rotor, const dyn::AeroelasticInputs& in, const dyn::FlightSpec& spec,
+                                 const dyn::AeroelasticOptions& options, const std::string& source);
 /// A manoeuvre from the rotor file's flight condition (dyn::analyse_manoeuvre).
 dyn::ManoeuvreResult analyse_manoeuvre(const RotorAnalysis& rotor, const dyn::FlightSpec& flight,
                                        const dyn::ManoeuvreSpec& manoeuvre, const dyn::AeroelasticOptions& options = {},
