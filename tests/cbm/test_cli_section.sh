@@ -2,17 +2,14 @@
 # `cbm section` and `cbm blade` end to end: outputs written (JSON keys of FORMATS.md section 4, SVG,
 # VABS file, blade exports), byte-identical reruns, and bad input (non-zero exit, one line naming the
 # file and the item, no crash).
-set -u
 cbm=$1
 src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-pass=0
-check() {  # check NAME CONDITION...
-  local name=$1
-  shift
-  if "$@"; then pass=$((pass + 1)); else echo "FAILED: $name"; fail=$((fail + 1)); fi
+source "$(dirname "${BASH_SOURCE[0]}")/../cli/lib.sh"
+expect_error() {  # expect_error NAME FILE REGEX [extra args]: `cbm section FILE` fails in one line
+  local name=$1 file=$2 pattern=$3
+  shift 3
+  run_failing "$name" strict "$cbm" section "$file" -o "$tmp/err" "$@"
+  says_re "$name" "$pattern"
 }
 
 "$cbm" section "$src/layups/uh60a_r040.yaml" -o "$tmp/a" --export-vabs > "$tmp/stdout" 2> "$tmp/stderr"
@@ -59,15 +56,6 @@ check "unknown key: names file, path, line and nearest key" grep -q "warning: .*
 "$cbm" section "$src/layups/uh60a_r040.yaml" -o "$tmp/w" > /dev/null 2> "$tmp/e"
 check "shipped section: no warnings" test ! -s "$tmp/e"
 
-expect_error() {  # expect_error NAME FILE PATTERN [extra args]
-  local name=$1 file=$2 pattern=$3
-  shift 3
-  "$cbm" section "$file" -o "$tmp/err" "$@" > "$tmp/o" 2> "$tmp/e"
-  local rc=$?
-  check "$name: non-zero exit" test $rc -ne 0 -a $rc -lt 128
-  check "$name: one line" test "$(wc -l < "$tmp/e")" -eq 1
-  check "$name: names file and item" grep -q "$pattern" "$tmp/e"
-}
 base="$src/layups/box_cus.yaml"
 sed 's/1.27e-4, -15, 1, .ply3./-1.27e-4, -15, 1, '"'"'ply3'"'"'/' "$base" > "$tmp/neg.yaml"
 expect_error "negative thickness" "$tmp/neg.yaml" "neg.yaml: section.segments\[0\].layup\[2\] 'ply3'.thickness"
@@ -102,5 +90,4 @@ YAML
 expect_error "web outside the section" "$tmp/web.yaml" "web.yaml: web 1: misses the section"
 expect_error "missing file" "$tmp/none.yaml" "none.yaml"
 
-echo "cli section/blade: $pass passed, $fail failed"
-test $fail -eq 0
+finish cli.section

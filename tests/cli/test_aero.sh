@@ -2,20 +2,15 @@
 # `cbm hover` and `cbm flight` (FORMATS.md section 7): success paths with the JSON keys of FORMATS.md,
 # the command-line overrides, and bad input (one line naming the file and the item, non-zero exit):
 # an unknown inflow model, a C81 table with a missing Mach column, a trim that cannot converge.
-set -u
 cbm=$1
 src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-pass=0
-check() {  # check NAME CONDITION...
-  local name=$1
-  shift
-  if "$@"; then pass=$((pass + 1)); else echo "FAILED: $name"; fail=$((fail + 1)); fi
-}
-json() {  # json FILE EXPRESSION: prints the value of a Python expression over the document d
-  /usr/bin/python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print($2)" "$1"
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+expect_error() {  # expect_error NAME FILE PATTERN COMMAND...: names the file, says PATTERN (warnings aside)
+  local name=$1 file=$2 pattern=$3
+  shift 3
+  run_failing "$name" warnings_ok "$@"
+  says "$name" "$file"
+  says "$name" "$pattern"
 }
 
 # Hover: a collective sweep from the command line.
@@ -52,16 +47,6 @@ check "flight --mu --shaft --ct" test "$(json "$tmp/f2/flight.json" "int(abs(d['
 check "--help exits 0" test $? -eq 0
 
 # Bad input: one line naming the file and the item, non-zero exit.
-expect_error() {  # expect_error NAME FILE PATTERN COMMAND...
-  local name=$1 file=$2 pattern=$3
-  shift 3
-  "$@" > "$tmp/o" 2> "$tmp/e"
-  local rc=$?
-  check "$name: non-zero exit" test $rc -ne 0 -a $rc -lt 128
-  check "$name: one line" test "$(grep -vc 'warning' "$tmp/e")" -eq 1
-  check "$name: names the file" grep -qF "$file" "$tmp/e"
-  check "$name: says '$pattern'" grep -qF "$pattern" "$tmp/e"
-}
 sed 's/{model: linear}/{model: vortex_lattice}/' "$src/examples/rotors/model_rotor_wind_tunnel.yaml" > "$tmp/inflow.yaml"
 cp "$src/examples/rotors/naca0012.c81" "$tmp/"
 expect_error "unknown inflow model" "$tmp/inflow.yaml" "inflow.model: unknown inflow model 'vortex_lattice'" "$cbm" flight "$tmp/inflow.yaml" -o "$tmp/x"
@@ -80,5 +65,4 @@ expect_error "table missing a Mach column" "bad.c81" "line" "$cbm" flight "$tmp/
 expect_error "trim does not converge" "model_rotor_wind_tunnel.yaml" "did not converge" "$cbm" flight "$src/examples/rotors/model_rotor_wind_tunnel.yaml" --ct 0.03 -o "$tmp/nc"
 check "unconverged flight.json says converged: false" test "$(json "$tmp/nc/flight.json" "int(not d['converged'])")" -eq 1
 
-echo "cli.aero: $pass checks passed, $fail failed"
-test $fail -eq 0
+finish cli.aero

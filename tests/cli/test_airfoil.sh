@@ -4,20 +4,14 @@
 # (--constants); and bad input: one line naming the option or key, non-zero exit (k <= 0, Mach outside
 # (0, 1) or the table's range, alpha beyond the table's range, a table without constants, bad constants,
 # an unknown model or airfoil).
-set -u
 cbm=$1
 src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-pass=0
-check() {  # check NAME CONDITION...
-  local name=$1
-  shift
-  if "$@"; then pass=$((pass + 1)); else echo "FAILED: $name"; fail=$((fail + 1)); fi
-}
-json() {  # json FILE EXPRESSION: prints the value of a Python expression over the document d
-  /usr/bin/python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print($2)" "$1"
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+expect_error() {  # expect_error NAME PATTERN COMMAND...: says PATTERN (warnings aside)
+  local name=$1 pattern=$2
+  shift 2
+  run_failing "$name" warnings_ok "$@"
+  says "$name" "$pattern"
 }
 
 # The VALIDATION.md F case through the built-in NACA 0012 and its cited constants.
@@ -79,15 +73,6 @@ PY
 "$cbm" airfoil "$tmp/small.c81" --mach 0.3 --alpha 5:5 --k 0.1 --unsteady theodorsen -o "$tmp/small" > /dev/null 2>&1
 check "small table inside its ranges exits 0" test $? -eq 0
 
-expect_error() {  # expect_error NAME PATTERN COMMAND...: non-zero exit, one line naming PATTERN
-  local name=$1 pattern=$2
-  shift 2
-  "$@" > "$tmp/o" 2> "$tmp/e"
-  local rc=$?
-  check "$name: non-zero exit" test $rc -ne 0 -a $rc -lt 128
-  check "$name: one line" test "$(grep -vc 'warning' "$tmp/e")" -eq 1
-  check "$name: says '$pattern'" grep -qF -- "$pattern" "$tmp/e"
-}
 expect_error "k = 0" "naca0012: k: 0: the reduced frequency" "$cbm" airfoil naca0012 --mach 0.3 --alpha 10:10 --k 0 -o "$tmp/x"
 expect_error "k < 0" "k: -0.1" "$cbm" airfoil naca0012 --mach 0.3 --alpha 10:10 --k -0.1 -o "$tmp/x"
 expect_error "Mach 1.2" "mach: 1.2 must lie in (0, 1)" "$cbm" airfoil naca0012 --mach 1.2 --alpha 10:10 --k 0.1 -o "$tmp/x"
@@ -108,5 +93,4 @@ printf 'Tp: 1.7\nTf: 3.0\nTv: 6.0\nTvl: 7.0\nCN1: 1.45\nK0: 0\nK1: -0.135\nK2: 0
 expect_error "alpha1 past stall" "alpha1_deg: 25 deg is beyond the static stall angle" \
   "$cbm" airfoil naca0012 --constants "$tmp/alpha1.yaml" --mach 0.3 --alpha 10:10 --k 0.1 -o "$tmp/x"
 
-echo "cli.airfoil: $pass checks passed, $fail failed"
-test $fail -eq 0
+finish cli.airfoil

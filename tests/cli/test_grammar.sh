@@ -4,27 +4,14 @@
 # `cbm modes` writing modes.json (FORMATS.md section 5), --modes 0 and more modes than the beam model
 # has refused, rotor-file warnings printed, and every failure one line (no CLI11 second line, no
 # std::filesystem message).
-set -u
 cbm=$1
 src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-pass=0
-check() {  # check NAME CONDITION...
-  local name=$1
-  shift
-  if "$@"; then pass=$((pass + 1)); else echo "FAILED: $name"; fail=$((fail + 1)); fi
-}
-expect_error() {  # expect_error NAME PATTERN COMMAND...
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+expect_error() {  # expect_error NAME PATTERN COMMAND...: one line saying PATTERN
   local name=$1 pattern=$2
   shift 2
-  "$@" > "$tmp/o" 2> "$tmp/e"
-  local rc=$?
-  check "$name: non-zero exit" test $rc -ne 0 -a $rc -lt 128
-  check "$name: one line" test "$(wc -l < "$tmp/e")" -eq 1
-  check "$name: says '$pattern'" grep -qF -- "$pattern" "$tmp/e"
-  if [ "$(wc -l < "$tmp/e")" -ne 1 ] || ! grep -qF -- "$pattern" "$tmp/e"; then cat "$tmp/e"; fi
+  run_failing "$name" strict "$@"
+  says "$name" "$pattern"
 }
 rotor="$src/examples/rotors/articulated_uniform.yaml"
 
@@ -119,5 +106,4 @@ sed 's/^name: articulated_uniform/name: "rotor <A\&B>"/' "$rotor" > "$tmp/amp.ya
 check "svg escapes user text" grep -qF "rotor &lt;A&amp;B&gt;" "$tmp/amp/mode_shapes.svg"
 check "svg has no raw user markup" bash -c "! grep -qF '<A&B>' '$tmp/amp/mode_shapes.svg'"
 
-echo "cli grammar: $pass passed, $fail failed"
-test $fail -eq 0
+finish cli.grammar

@@ -2,21 +2,9 @@
 # `cbm manoeuvre` (FORMATS.md section 7): the JSON keys and pictures of a short pull-up of the model
 # rotor (examples/rotors/model_rotor_wind_tunnel.yaml with a manoeuvre block appended), and bad input:
 # a history whose times do not increase, a history of the wrong length, no manoeuvre block.
-set -u
 cbm=$1
 src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-pass=0
-check() {  # check NAME CONDITION...
-  local name=$1
-  shift
-  if "$@"; then pass=$((pass + 1)); else echo "FAILED: $name"; fail=$((fail + 1)); fi
-}
-json() {  # json FILE EXPRESSION: prints the value of a Python expression over the document d
-  /usr/bin/python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print($2)" "$1"
-}
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 rotor() {  # rotor FILE BLOCK: the model rotor with a manoeuvre block
   sed "s|naca0012.c81|$src/examples/rotors/naca0012.c81|" "$src/examples/rotors/model_rotor_wind_tunnel.yaml" > "$1"
   printf '%s\n' "$2" >> "$1"
@@ -37,13 +25,10 @@ check "manoeuvre: ends at the duration" test "$(json "$tmp/m/manoeuvre.json" "in
 for f in manoeuvre_hub_loads manoeuvre_blade manoeuvre_airloads; do check "manoeuvre wrote $f.svg" test -s "$tmp/m/$f.svg"; done
 
 # Bad input: one line naming the file and the key, non-zero exit.
-bad() {  # bad NAME BLOCK WORDS
+bad() {  # bad NAME BLOCK REGEX
   rotor "$tmp/bad.yaml" "$2"
-  "$cbm" manoeuvre "$tmp/bad.yaml" -o "$tmp/b" > /dev/null 2> "$tmp/err"
-  local rc=$?
-  check "$1: non-zero exit" test $rc -ne 0
-  check "$1: one line" test "$(wc -l < "$tmp/err")" -eq 1
-  check "$1: names '$3'" grep -q -- "$3" "$tmp/err"
+  run_failing "$1" strict "$cbm" manoeuvre "$tmp/bad.yaml" -o "$tmp/b"
+  says_re "$1" "$3"
 }
 bad "times not increasing" "manoeuvre: {duration_s: 1.0, t_s: [0.0, 1.0, 0.5]}" "manoeuvre.t_s\[2\]"
 bad "history length" "manoeuvre: {duration_s: 1.0, t_s: [0.0, 1.0], load_factor: [1.0]}" "manoeuvre.load_factor"
@@ -56,5 +41,4 @@ check "misspelt key: warned" grep -q "unknown key 'manoeuvre.pitch_rate'" "$tmp/
 check "no manoeuvre block: non-zero exit" test $? -ne 0
 check "no manoeuvre block: said" grep -q "manoeuvre" "$tmp/err"
 
-echo "cli.manoeuvre: $pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish cli.manoeuvre

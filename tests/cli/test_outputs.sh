@@ -3,21 +3,9 @@
 # air and airfoil sources used (defaults marked) in hover.json and flight.json, the per-azimuth
 # airloads of flight.json and the CSV files beside them, progress lines on stderr (flushed when
 # piped, as here) and none with --quiet. The keys of FORMATS.md sections 5 and 7 are all still there.
-set -u
 cbm=$1
 src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-pass=0
-check() {  # check NAME CONDITION...
-  local name=$1
-  shift
-  if "$@"; then pass=$((pass + 1)); else echo "FAILED: $name"; fail=$((fail + 1)); fi
-}
-json() {  # json FILE EXPRESSION: prints the value of a Python expression over the document d
-  /usr/bin/python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print($2)" "$1"
-}
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 yes_() { [ "$1" = True ]; }
 
 ex=$src/examples/rotors
@@ -56,5 +44,4 @@ check "blade: progress lines through a pipe" grep -Eq "^cbm blade: (reading|sect
 CBM_PROGRESS_AFTER_S=0 "$cbm" blade "$src/layups/uh60a_blade.yaml" -o "$tmp/b" --jobs 1 --quiet 2>&1 > /dev/null | cat > "$tmp/piped"
 check "blade --quiet: nothing on stderr" test ! -s "$tmp/piped"
 
-echo "outputs: $pass passed, $fail failed"
-[ $fail -eq 0 ]
+finish cli.outputs

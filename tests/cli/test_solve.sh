@@ -1,19 +1,16 @@
 #!/usr/bin/env bash
 # `cbm solve`: success path (JSON keys of FORMATS.md section 4) and bad input (one line, file and item
 # named, non-zero exit, no crash).
-set -u
 cbm=$1
 src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-pass=0
-
-check() {  # check NAME CONDITION...
-  local name=$1
-  shift
-  if "$@"; then pass=$((pass + 1)); else echo "FAILED: $name"; fail=$((fail + 1)); fi
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+expect_error() {  # expect_error NAME FILE PATTERN: `cbm solve FILE` fails in one line naming it
+  local name=$1 file=$2 pattern=$3
+  run_failing "$name" strict "$cbm" solve "$file"
+  says "$name" "$file"
+  says "$name" "$pattern"
 }
+
 
 # Success: the shipped example.
 "$cbm" solve "$src/examples/cus_box_m15.sg" -o "$tmp/out.json" > "$tmp/stdout" 2> "$tmp/stderr"
@@ -30,15 +27,6 @@ check "recovery CSV header" grep -q "^element,x2,x3,strain11_beam" "$tmp/s.csv"
 check "solve --help exits 0" test $? -eq 0
 
 # Bad input: each must exit non-zero with exactly one line naming the file and the item.
-expect_error() {  # expect_error NAME FILE PATTERN
-  local name=$1 file=$2 pattern=$3
-  "$cbm" solve "$file" > "$tmp/o" 2> "$tmp/e"
-  local rc=$?
-  check "$name: non-zero exit" test $rc -ne 0 -a $rc -lt 128
-  check "$name: one line" test "$(wc -l < "$tmp/e")" -eq 1
-  check "$name: names the file" grep -qF "$file" "$tmp/e"
-  check "$name: says '$pattern'" grep -qF "$pattern" "$tmp/e"
-}
 
 good="$src/examples/cus_box_m15.sg"
 head -c 20000 "$good" > "$tmp/truncated.sg"
@@ -69,5 +57,4 @@ if command -v valgrind > /dev/null && ! ldd "$cbm" 2> /dev/null | grep -q libasa
   check "singular warping operator: no leak (valgrind)" test $? -ne 99
 fi
 
-echo "$pass passed, $fail failed"
-test $fail -eq 0
+finish cli.solve

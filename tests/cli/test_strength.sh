@@ -4,19 +4,17 @@
 # the uniform stress F1 / A, so the max-stress ratio is Xt A / F1 in tension and Xc A / |F1| in
 # compression), ratios scaling as 1 / load across the rows of a loads file, and bad input (one line
 # naming the file and the item, non-zero exit). The layup below is written for this test.
-set -u
 cbm=$1
 src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-pass=0
-
-check() {  # check NAME CONDITION...
-  local name=$1
-  shift
-  if "$@"; then pass=$((pass + 1)); else echo "FAILED: $name"; fail=$((fail + 1)); fi
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+expect_error() {  # expect_error NAME PATTERN1 PATTERN2 -- COMMAND...
+  local name=$1 p1=$2 p2=$3
+  shift 4
+  run_failing "$name" strict "$@"
+  says "$name" "$p1"
+  says "$name" "$p2"
 }
+
 # pycheck NAME PYTHON: runs the Python statements (json, math imported) in one interpreter (its start-up
 # is the slow part on a busy machine); each line it prints, "ok WHAT" or "FAILED WHAT", is one check.
 pycheck() {
@@ -111,16 +109,6 @@ check "uh60a: warning for honeycomb" test "$(grep -c "hexweb_5.2.*no failure ind
 check "uh60a: box ply in the summary" grep -q '"layer": "box_' "$tmp/uh/uh60a_r040_strength.json"
 
 # Bad input: non-zero exit, one line naming the file and the item.
-expect_error() {  # expect_error NAME PATTERN1 PATTERN2 -- COMMAND...
-  local name=$1 p1=$2 p2=$3
-  shift 4
-  "$@" > "$tmp/o" 2> "$tmp/e"
-  local rc=$?
-  check "$name: non-zero exit" test $rc -ne 0 -a $rc -lt 128
-  check "$name: one line" test "$(wc -l < "$tmp/e")" -eq 1
-  check "$name: says '$p1'" grep -qF -- "$p1" "$tmp/e"
-  check "$name: says '$p2'" grep -qF -- "$p2" "$tmp/e"
-}
 expect_error "NaN load" "--loads" "not a finite number" -- "$cbm" section "$tmp/ud_box.yaml" -o "$tmp/x" --loads 1000 nan 0 0 0 0
 printf '1000,0,0,0,0\n' > "$tmp/five.csv"
 expect_error "five columns" "five.csv: line 1" "expected 6 columns" -- "$cbm" section "$tmp/ud_box.yaml" -o "$tmp/x" --loads-file "$tmp/five.csv"
@@ -199,5 +187,4 @@ ok('the rotor is not failed in trimmed flight', m > 1.0)
 check "flight --strength CSV: the critical azimuth only" test "$(wc -l < "$tmp/flight/uh60a_blade_r400_strength.csv")" -gt 1000 -a "$(cut -d, -f1 "$tmp/flight/uh60a_blade_r400_strength.csv" | sort -u | wc -l)" -eq 2
 expect_error "flight --strength without sections" "--strength" "SONATA blade file" -- "$cbm" flight "$src/examples/rotors/model_rotor_wind_tunnel.yaml" -o "$tmp/f2" --strength
 
-echo "test_strength.sh: $pass passed, $fail failed"
-test $fail -eq 0
+finish cli.strength

@@ -5,20 +5,14 @@
 # --rpm missing or <= 0 for a CSV, a CSV of several flights without --flight, a bad row, harmonic 0,
 # missing columns, unphysical airframe files. `cbm flight --coupled` (the rotor file's `airframe:`):
 # vibration.json beside flight.json, consistent with `cbm vibration` of its hub loads; its bad input.
-set -u
 cbm=$1
 src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-pass=0
-check() {  # check NAME CONDITION...
-  local name=$1
-  shift
-  if "$@"; then pass=$((pass + 1)); else echo "FAILED: $name"; fail=$((fail + 1)); fi
-}
-json() {  # json FILE EXPRESSION: prints the value of a Python expression over the document d
-  /usr/bin/python3 -c "import json,sys,math; d=json.load(open(sys.argv[1])); print($2)" "$1"
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+expect_error() {  # expect_error NAME REGEX COMMAND...: one line matching REGEX
+  local name=$1 pattern=$2
+  shift 2
+  run_failing "$name" strict "$@"
+  says_re "$name" "$pattern"
 }
 af="$src/examples/airframes"
 
@@ -71,16 +65,6 @@ check "coupled: cbm vibration of the coupled hub loads gives the same response" 
   "int(abs(d['points']['pilot_seat']['3']['accel_g']['z']['amplitude'] - json.load(open('$tmp/c/vibration.json'))['points']['pilot_seat']['3']['accel_g']['z']['amplitude']) < 1e-9)")" -eq 1
 
 # Bad input: one line naming the file and the item, non-zero exit.
-expect_error() {  # expect_error NAME PATTERN COMMAND...
-  local name=$1 pattern=$2
-  shift 2
-  "$@" > "$tmp/o" 2> "$tmp/e"
-  local rc=$?
-  check "$name: non-zero exit" test $rc -ne 0 -a $rc -lt 128
-  check "$name: one line" test "$(wc -l < "$tmp/e")" -eq 1
-  check "$name: message" grep -q -- "$pattern" "$tmp/e"
-  if ! grep -q -- "$pattern" "$tmp/e"; then cat "$tmp/e"; fi
-}
 csv="$af/sa349_hub_loads_3p.csv"
 expect_error "--rpm missing for a CSV" "sa349_hub_loads_3p.csv: rpm: needed for a CSV" "$cbm" vibration "$af/sa349_samcef.yaml" --hub-loads "$csv" --flight V3106
 expect_error "--rpm 0" "rpm: 0 is not a positive rotor speed" "$cbm" vibration "$af/sa349_samcef.yaml" --hub-loads "$csv" --flight V3106 --rpm 0
@@ -111,5 +95,4 @@ expect_error "rotor file with a bad airframe" "neg.yaml: modes\[14\] (mode 15).g
 sed 's|airframe: ../airframes/sa349_samcef.yaml|airframe: /nonexistent_airframe.yaml|' "$rotor" > "$tmp/no_af.yaml"
 expect_error "rotor file with a missing airframe" "nonexistent_airframe.yaml: cannot read" "$cbm" flight "$tmp/no_af.yaml" -o "$tmp/x"
 
-echo "test_vibration: $pass passed, $fail failed"
-test $fail -eq 0
+finish cli.vibration

@@ -2,20 +2,15 @@
 # `cbm hover` and `cbm flight` with `inflow: {model: vortex_wake, ...}` (FORMATS.md section 7, issue 18):
 # wake.json and wake_geometry.svg beside hover.json / flight.json, the wake's residuals in the JSON, the
 # defaults of FORMATS.md, and bad wake keys (one line naming the file and the key, non-zero exit).
-set -u
 cbm=$1
 src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-pass=0
-check() {  # check NAME CONDITION...
-  local name=$1
-  shift
-  if "$@"; then pass=$((pass + 1)); else echo "FAILED: $name"; fail=$((fail + 1)); fi
-}
-json() {  # json FILE EXPRESSION: prints the value of a Python expression over the document d
-  /usr/bin/python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print($2)" "$1"
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+expect_error() {  # expect_error NAME FILE PATTERN COMMAND...: names the file, says PATTERN (warnings aside)
+  local name=$1 file=$2 pattern=$3
+  shift 3
+  run_failing "$name" warnings_ok "$@"
+  says "$name" "$file"
+  says "$name" "$pattern"
 }
 
 # Hover with the defaults (free, 4 turns, 10 deg, core 0.1 chords).
@@ -45,16 +40,6 @@ check "wake.json: prescribed, 2 turns, 15 deg" \
   test "$(json "$tmp/f/wake.json" "int((not d['free']) and d['turns'] == 2 and d['azimuth_step_deg'] == 15)")" -eq 1
 
 # Bad wake keys: one line naming the file and the key.
-expect_error() {  # expect_error NAME FILE PATTERN COMMAND...
-  local name=$1 file=$2 pattern=$3
-  shift 3
-  "$@" > "$tmp/o" 2> "$tmp/e"
-  local rc=$?
-  check "$name: non-zero exit" test $rc -ne 0 -a $rc -lt 128
-  check "$name: one line" test "$(grep -vc 'warning' "$tmp/e")" -eq 1
-  check "$name: names the file" grep -qF "$file" "$tmp/e"
-  check "$name: says '$pattern'" grep -qF "$pattern" "$tmp/e"
-}
 bad() {  # bad NAME INFLOW PATTERN
   sed "s/^inflow: .*/inflow: $2/" "$src/examples/rotors/caradonna_tung_hover.yaml" > "$tmp/bad.yaml"
   expect_error "$1" "$tmp/bad.yaml" "$3" "$cbm" hover "$tmp/bad.yaml" --collective 8 -o "$tmp/x"
@@ -73,5 +58,4 @@ check "wake key with uniform: exit 0" test $? -eq 0
 check "wake key with uniform: warned" grep -qF "inflow.turns is used by model vortex_wake only" "$tmp/e"
 check "no wake files without the wake" test ! -e "$tmp/w/wake.json"
 
-echo "cli.wake: $pass passed, $fail failed"
-test $fail -eq 0
+finish cli.wake
