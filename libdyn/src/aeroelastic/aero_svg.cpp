@@ -41,6 +41,8 @@ void range(const std::vector<Series>& ss, double& lo, double& hi, bool use_x) {
     for (double v : use_x ? s.x : s.y)
       if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
   if (!std::isfinite(lo)) lo = 0, hi = 1;
+  // A constant series gets a range of 5 % of its value (or an absolute 1e-9 at zero) so that the axis
+  // is not degenerate; "constant" to the rounding of its samples.
   if (hi - lo < 1e-12 * std::max(1.0, std::abs(hi))) {
     const double d = std::max(1e-9, 0.05 * std::abs(hi));
     lo -= d, hi += d;

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "blade_loads.hpp"
+#include "numerics.hpp"
 #include "cbm/core/constants.hpp"
 #include "cbm/core/fourier.hpp"
 #include "cbm/dyn/aeroelastic.hpp"
@@ -21,6 +22,16 @@
 #include "unsteady_sections.hpp"
 
 namespace cbm::dyn {
+namespace {
+// Floor of the thrust coefficient in the momentum estimates of the first controls: a rotor at zero
+// thrust still gets a finite inflow to start Newton from (the answer does not depend on it) [-].
+constexpr double kEstimateCtFloor = 1e-6;
+// A hover collective's first thrust guess, at least this (the inflow equations are singular at 0) [-].
+constexpr double kHoverCtGuessFloor = 1e-4;
+// The sections' response need repeat from one revolution to the next only to a hundredth of the
+// change the delta-airloads iteration still makes in the increments [-].
+constexpr double kSectionPeriodicity = 1e-2;
+}  // namespace
 
 const char* to_string(PeriodicMethod m) { return m == PeriodicMethod::HarmonicBalance ? "harmonic_balance" : "time_marching"; }
 
@@ -238,7 +249,7 @@ double estimate_ct(const AeroSetup& su, double theta0, double mu) {
   const double th75 = theta0 + tw75;
   double ct = 0.005;
   for (int i = 0; i < 60; ++i) {
-    const double lam = std::sqrt(std::max(std::abs(ct), 1e-8) / 2.0);
+    const double lam = std::sqrt(std::max(std::abs(ct), kEstimateCtFloor) / 2.0);
     ct = 0.5 * (ct + sigma * a / 2.0 * (th75 * (1.0 / 3.0 + mu * mu / 2.0) - lam / 2.0));
   }
   return ct;
@@ -250,7 +261,7 @@ Controls estimate_controls(const AeroSetup& su, double ct, double mu, double sha
   const double sigma = su.blades * su.aero->lifting_line.chord_m.at(0.75) / (std::numbers::pi * su.blade.radius);
   const double a = 5.73;
   const double lam_free = -mu * std::tan(shaft);
-  double lam = lam_free + std::sqrt(std::max(ct, 1e-6) / 2.0);
+  double lam = lam_free + std::sqrt(std::max(ct, kEstimateCtFloor) / 2.0);
   for (int i = 0; i < 50; ++i) lam = lam_free + ct / (2.0 * std::sqrt(mu * mu + lam * lam));
   const double th75 = (2.0 * ct / (sigma * a) + lam / 2.0) / (1.0 / 3.0 + mu * mu / 2.0);
   const double tw75 = su.aero->lifting_line.twist_deg.empty() ? 0.0 : su.aero->lifting_line.twist_deg.at(0.75) * kDeg;
@@ -361,7 +372,7 @@ PeriodicSolution solve_unsteady(UnsteadySections& us, PeriodicProblem& pb, Perio
   out.change = INFINITY;
   for (int it = 0; it < opt.unsteady_iterations && s.converged; ++it) {
     // The sections need not repeat more finely than the increments will change this iteration.
-    const UnsteadySections::Periodic per = us.periodic(pb, s, points, 1e-2 * out.change);
+    const UnsteadySections::Periodic per = us.periodic(pb, s, points, kSectionPeriodicity * out.change);
     const Eigen::VectorXd g = flatten(UnsteadySections::increments(per, points / nt));
     if (x.size() != g.size()) x = Eigen::VectorXd::Zero(g.size());
     const Eigen::VectorXd f = g - x;
@@ -558,7 +569,7 @@ HoverResult analyse_hover(const RotorModel& rotor, const AeroelasticInputs& in, 
       c.theta1c = c.theta1s = c.shaft = 0.0;
     } else {
       c.theta0 = spec.collective_deg[i] * kDeg;
-      ct_guess = std::max(1e-4, estimate_ct(su, c.theta0, 0.0));
+      ct_guess = std::max(kHoverCtGuessFloor, estimate_ct(su, c.theta0, 0.0));
     }
     auto sv = std::make_unique<Solved>(solve_condition(su, opt, trim, po, c, 0.0, ct_guess, prev.get()));
     HoverPoint p;
@@ -729,7 +740,7 @@ FlightResult detail::analyse_flight_then(const RotorModel& rotor, const Aeroelas
   std::vector<double> s_out;
   for (int k = 1; k <= 9; ++k) {
     const double sk = k / 10.0 * su.blade.radius - su.blade.hub_radius;
-    if (sk > 1e-9 * L && sk < L * (1 - 1e-9)) {
+    if (sk > kArcMargin * L && sk < L * (1 - kArcMargin)) {
       s_out.push_back(sk);
       out.section_loads.push_back({k / 10.0, {}});
     }

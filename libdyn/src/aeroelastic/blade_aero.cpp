@@ -1,4 +1,5 @@
 #include "blade_aero.hpp"
+#include "numerics.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -222,7 +223,8 @@ InstantResult evaluate(const BladeAero& b, const InstantState& s, bool jacobian)
     // Station-local forward differences in (u, psi, du, dpsi, lambda_i); the inflow lookup position
     // is held (its dependence on the deflection is second order).
     Eigen::Matrix<double, 10, 13> Y;
-    const double hu = 1e-7 * env.radius, ha = 1e-7, hv = 1e-7 * W * env.radius, hw = 1e-7 * W, hl = 1e-7;
+    const double hu = kDifferenceStep * env.radius, ha = kDifferenceStep, hv = kDifferenceStep * W * env.radius,
+                 hw = kDifferenceStep * W, hl = kDifferenceStep;
     for (int c = 0; c < 13; ++c) {
       StationKinematics k = L.k;
       double lam = L.lambda_i, h;
@@ -245,7 +247,7 @@ InstantResult evaluate(const BladeAero& b, const InstantState& s, bool jacobian)
     // d lambda_i / d x at the station's position.
     for (int c = 0; c < nx; ++c) {
       Eigen::VectorXd xp = s.x;
-      const double h = 1e-7 * std::max(1.0, std::abs(s.x(c)));
+      const double h = kDifferenceStep * std::max(1.0, std::abs(s.x(c)));
       xp(c) += h;
       gx(c) = (b.inflow->induced(xp, L.pos.rb, psi_p, flow) - L.lambda_model) / h;
     }

@@ -1,4 +1,5 @@
 #include "blade_loads.hpp"
+#include "numerics.hpp"
 
 #include <algorithm>
 #include <array>
@@ -48,7 +49,7 @@ Vector6d element_interp(const BeamSystem& sys, int e, const std::array<double, 3
 int element_at(const BeamSystem& sys, double s) {
   int e = 0;
   for (int k = 0; k < static_cast<int>(sys.elements.size()); ++k)
-    if (sys.nodes[sys.elements[k].nodes[0]].s <= s + 1e-12 * sys.length) e = k;
+    if (sys.nodes[sys.elements[k].nodes[0]].s <= s + kArcRounding * sys.length) e = k;
   return e;
 }
 
@@ -132,7 +133,7 @@ std::vector<PointLoad> inertial_points(const BladeAero& b, const InstantState& s
     add_weight(in, rt.R, f, mm);
     // At the node itself: counted outboard of the cut at that node's element start (cuts sit at the
     // first node of each element); a lump at a hinge's outboard half is outboard of the hinge cut.
-    pts.push_back({n.s + 1e-9 * sys.length, ps.x, f, mm});
+    pts.push_back({n.s + kArcMargin * sys.length, ps.x, f, mm});
   }
   return pts;
 }
@@ -191,7 +192,7 @@ BladeLoads blade_loads(const BladeAero& b, const InstantState& st, const Eigen::
   std::size_t k = 0;
   for (int c = static_cast<int>(cuts.size()) - 1; c >= 0; --c) {
     const double sc = cuts[static_cast<std::size_t>(c)];
-    while (k < order.size() && pts[order[k]].s > sc + 1e-12) {
+    while (k < order.size() && pts[order[k]].s > sc + kArcRounding * sys.length) {
       const PointLoad& p = pts[order[k++]];
       F += p.f;
       Mo += p.x.cross(p.f) + p.m;
@@ -208,7 +209,7 @@ BladeLoads blade_loads(const BladeAero& b, const InstantState& st, const Eigen::
   for (const double sa : at) {
     Vector3d Fa = Vector3d::Zero(), Ma = Vector3d::Zero();
     for (const PointLoad& p : pts)
-      if (p.s > sa + 1e-12) {
+      if (p.s > sa + kArcRounding * sys.length) {
         Fa += p.f;
         Ma += p.x.cross(p.f) + p.m;
       }

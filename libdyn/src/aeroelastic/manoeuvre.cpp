@@ -1,6 +1,7 @@
 // Manoeuvres: the trimmed flight, a lead-in march to its periodic state, then the march through the
 // prescribed histories (manoeuvre.hpp).
 #include "cbm/dyn/manoeuvre.hpp"
+#include "numerics.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -16,6 +17,9 @@
 #include "time_march.hpp"
 
 namespace cbm::dyn {
+// Times within 1 ns are equal: the histories' times are written with a few decimals, and a step
+// count must not round up for the last digit of duration / step [s].
+constexpr double kTimeRounding = 1e-9;
 namespace {
 
 using namespace detail;
@@ -42,7 +46,7 @@ void validate(const ManoeuvreSpec& m, const std::string& file) {
   for (std::size_t k = 1; k < m.t_s.size(); ++k)
     if (!(std::isfinite(m.t_s[k]) && m.t_s[k] > m.t_s[k - 1]))
       throw InputError(file, fmt::format("manoeuvre.t_s[{}]", k), fmt::format("{} s: times must increase", m.t_s[k]));
-  if (m.t_s.back() + 1e-9 < m.duration_s)
+  if (m.t_s.back() + kTimeRounding < m.duration_s)
     throw InputError(file, "manoeuvre.t_s", fmt::format("ends at {} s, before duration_s {} s", m.t_s.back(), m.duration_s));
   struct Named {
     const char* key;
@@ -113,14 +117,14 @@ ManoeuvreResult analyse_manoeuvre(const RotorModel& rotor, const AeroelasticInpu
       out.lead_in_change = lead.change;
     }
     const double dt = rm.h() / W;  // [s] per step
-    const int steps = static_cast<int>(std::ceil(man.duration_s / dt - 1e-9));
+    const int steps = static_cast<int>(std::ceil(man.duration_s / dt - kTimeRounding / dt));
     out.steps = steps;
     // Outputs: section loads at r/R 0.1..0.9, airloads at the stations nearest the pressure stations.
     const double L = b.sys->length, R = b.env.radius, hub = R - L;
     std::vector<double> s_out;
     for (int k = 1; k <= 9; ++k) {
       const double sk = k / 10.0 * R - hub;
-      if (sk > 1e-9 * L && sk < L * (1 - 1e-9)) {
+      if (sk > kArcMargin * L && sk < L * (1 - kArcMargin)) {
         s_out.push_back(sk);
         out.section_loads.push_back({k / 10.0, {}, {}, {}});
       }

@@ -1,4 +1,5 @@
 #include "periodic.hpp"
+#include "numerics.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -74,6 +75,9 @@ constexpr int kMeans = 9;  // Fx, Fy, Fz, Mx, My, Mz (hub frame), beta0, beta1c,
 // Weighted residual (modal forces as tip displacement over R, inflow and trim equations as they are)
 // at which a small Newton step counts as converged.
 constexpr double kResidualTolerance = 1e-9;
+// A mode's residual weight divides by its stiffness, at least 1e-2 Omega^2: a neutral mode (a lag
+// hinge on the shaft, lambda 0) weighs as a mode at 0.1/rev [-].
+constexpr double kNeutralModeStiffness = 1e-2;
 
 }  // namespace
 
@@ -175,7 +179,7 @@ void PeriodicProblem::set_airframe(AirframeCoupling a) {
   air_scale_.resize(nq);
   air_mean_stiffness_.resize(nq);
   for (Eigen::Index i = 0; i < nq; ++i) {
-    air_scale_(i) = std::max(a.hub.col(i).head<3>().norm() / R + a.hub.col(i).tail<3>().norm(), 1e-12);
+    air_scale_(i) = std::max(a.hub.col(i).head<3>().norm() / R + a.hub.col(i).tail<3>().norm(), kScaleFloor);
     air_mean_stiffness_(i) = std::max(a.omega(i) * a.omega(i), lowest * lowest);
   }
   na_ = static_cast<int>(nq) * qbasis_.size();
@@ -382,7 +386,7 @@ Eigen::MatrixXd PeriodicProblem::trim_sensitivity(const PeriodicSolution& s, con
   Eigen::MatrixXd dt(t0.size(), kMeans);
   for (int k = 0; k < kMeans; ++k) {
     Eigen::Matrix<double, kMeans, 1> mp = ev.means;
-    const double hstep = 1e-7 * std::max({1.0, std::abs(mp(k)), b0.thrust_scale * 1e-6});
+    const double hstep = kDifferenceStep * std::max({1.0, std::abs(mp(k)), b0.thrust_scale * kMotionStep});
     mp(k) += hstep;
     dt.col(k) = (trim_of(mp) - t0) / hstep;
   }
@@ -448,7 +452,7 @@ Eigen::VectorXd PeriodicProblem::weights() const {
   for (int b = 0; b < solved(); ++b) {
     const ModalModel& m = *blade(b).modal;
     const auto bb = static_cast<std::size_t>(b);
-    const double floor = 1e-2 * m.omega * m.omega;  // neutral modes (a lag hinge on the shaft)
+    const double floor = kNeutralModeStiffness * m.omega * m.omega;  // neutral modes (a lag hinge on the shaft)
     for (int h = 0; h < NH; ++h)
       for (int i = 0; i < n_[bb]; ++i) w(offset_[bb] + i + n_[bb] * h) = mode_scale_[bb](i) / std::max(m.lambda(i), floor);
   }
@@ -542,7 +546,7 @@ Eigen::MatrixXd PeriodicProblem::jacobian(const PeriodicSolution& s, const Evalu
       const Eigen::VectorXd g0 = inflow.residual(x, z, z, flow);
       for (int c = 0; c < nx_; ++c) {
         Eigen::VectorXd xp = x;
-        const double hstep = 1e-7 * std::max(1e-2, std::abs(x(c)));
+        const double hstep = kDifferenceStep * std::max(kInflowStepFloor, std::abs(x(c)));
         xp(c) += hstep;
         dg.col(c) = (inflow.residual(xp, z, z, flow) - g0) / hstep;
       }
@@ -609,7 +613,7 @@ Eigen::MatrixXd PeriodicProblem::jacobian(const PeriodicSolution& s, const Evalu
     // Controls: differences of the whole residual.
     for (int k = 0; k < nu; ++k) {
       PeriodicSolution sp = s;
-      const double hstep = 1e-6;
+      const double hstep = kControlStep;
       switch (u[static_cast<std::size_t>(k)]) {
         case 0: sp.c.theta0 += hstep; break;
         case 1: sp.c.theta1c += hstep; break;
@@ -638,7 +642,7 @@ PeriodicProblem::RootDerivatives PeriodicProblem::root_derivatives(const Periodi
   const Vector6d r0 = inertial_root_load(ba, st, z);
   RootDerivatives d{Eigen::MatrixXd(6, n), Eigen::MatrixXd(6, n), Eigen::MatrixXd(6, n)};
   for (int k = 0; k < n; ++k) {
-    const double h = 1e-6 / std::max(mode_scale_[static_cast<std::size_t>(b)](k), 1e-12);
+    const double h = kMotionStep / std::max(mode_scale_[static_cast<std::size_t>(b)](k), kScaleFloor);
     InstantState sp = st;
     sp.eta(k) += h;
     d.eta.col(k) = (inertial_root_load(ba, sp, z) - r0) / h;
@@ -679,14 +683,14 @@ PeriodicProblem::MotionDerivatives PeriodicProblem::motion_derivatives(const Per
   MotionDerivatives d;
   for (Eigen::MatrixXd* M : {&d.Q_a, &d.Q_w, &d.Q_dw}) M->resize(n, 3);
   for (Eigen::MatrixXd* M : {&d.R_a, &d.R_w, &d.R_dw}) M->resize(6, 3);
-  const double ha = 1e-3 * m.omega * m.omega * ba.env.radius, hw = 1e-3 * m.omega, hd = hw * m.omega;
+  const double ha = kRateStep * m.omega * m.omega * ba.env.radius, hw = kRateStep * m.omega, hd = hw * m.omega;
   for (int k = 0; k < 3; ++k) {
     const Vector3d ek = rotating_to_hub(Vector3d::Unit(k), st.psi);
     auto column = [&](Vector3d HubMotion::*field, double h, Eigen::MatrixXd& Q, Eigen::MatrixXd& R) {
       HubMotion p = h0, q = h0;
       p.*field += h * ek, q.*field -= h * ek;
       Q.col(k) = (modal_inertia(p) - modal_inertia(q)) / (2 * h);
-      const double hr = 1e-3 * h;  // small: the root load's dependence on w is quadratic too
+      const double hr = kRootRateStep * h;  // small: the root load's dependence on w is quadratic too
       p = h0, p.*field += hr * ek;
       R.col(k) = (root(p) - r0) / hr;
     };
@@ -860,7 +864,7 @@ PeriodicSolution PeriodicProblem::solve(PeriodicSolution s, bool keep_jacobian) 
       evt = evaluate(trial, false);
       Rt = residual(trial, evt);
       tnorm = Rt.cwiseProduct(w).norm();
-      if (std::isfinite(tnorm) && tnorm <= (1.0 - 1e-4 * a) * rnorm) break;
+      if (std::isfinite(tnorm) && tnorm <= (1.0 - kArmijo * a) * rnorm) break;
     }
     if (!std::isfinite(tnorm)) break;
     const double step = a * step_norm(dz);

@@ -1,4 +1,5 @@
 #include "time_march.hpp"
+#include "numerics.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -21,7 +22,9 @@ constexpr int kSlowNewton = 5;   // iterations beyond which the blade's Jacobian
 // time, but a periodic march then repeats to only 1e-8 of the thrust from one revolution to the next.)
 constexpr double kBladeStepTolerance = 1e-12;
 constexpr double kSweepTolerance = 1e-10;
-constexpr double kInflowStepFraction = 1e-7;  // finite-difference step of the inflow Jacobians [-]
+// The inflow states' Newton of a step stops at a change of 1e-14 (round-off of inflow ratios of 1e-2 to
+// 1e-1) [-].
+constexpr double kInflowNewtonStep = 1e-14;
 
 /// Newton on the inflow states: r(x) = 0 with a forward-difference Jacobian.
 template <class Residual>
@@ -32,13 +35,13 @@ Eigen::VectorXd solve_inflow(Eigen::VectorXd x, int iterations, const Residual& 
     Eigen::MatrixXd Jx(nx, nx);
     for (Eigen::Index c = 0; c < nx; ++c) {
       Eigen::VectorXd xp = x;
-      const double hs = kInflowStepFraction * std::max(1e-2, std::abs(x(c)));
+      const double hs = kDifferenceStep * std::max(kInflowStepFloor, std::abs(x(c)));
       xp(c) += hs;
       Jx.col(c) = (residual(xp) - r) / hs;
     }
     const Eigen::VectorXd dx = -Jx.partialPivLu().solve(r);
     x += dx;
-    if (dx.cwiseAbs().maxCoeff() < 1e-14) break;
+    if (dx.cwiseAbs().maxCoeff() < kInflowNewtonStep) break;
   }
   return x;
 }

@@ -9,7 +9,9 @@
 
 #include <Eigen/LU>
 
+#include "cbm/core/constants.hpp"
 #include "cbm/error.hpp"
+#include "numerics.hpp"
 
 namespace cbm::dyn::detail {
 
@@ -70,7 +72,7 @@ PeriodicSolution WakeCoupling::couple(const PeriodicProblem& pb, PeriodicSolutio
   const Eigen::Index n = rows * ns;
   aero::LiftingLine line;
   for (const AeroStation& a : st) line.r.push_back(a.r);
-  line.root = std::min(root_, line.r.front() * (1.0 - 1e-9));
+  line.root = std::min(root_, line.r.front() * (1.0 - kArcMargin));  // strictly inboard of the first station
   line.tip = 1.0;
   double span_weight = 0.0;
   for (const AeroStation& a : st) span_weight += a.r * a.ds;
@@ -170,7 +172,7 @@ PeriodicSolution WakeCoupling::couple(const PeriodicProblem& pb, PeriodicSolutio
     const double proposed = (lam_star - total_old).cwiseAbs().maxCoeff();
     if (proposed > last_proposed) damping = std::max(kMinDamping, 0.5 * damping);
     last_proposed = proposed;
-    const double gamma_change = (g - g0).cwiseAbs().maxCoeff() / std::max(1e-30, g.cwiseAbs().maxCoeff());
+    const double gamma_change = (g - g0).cwiseAbs().maxCoeff() / std::max(kTinyPositive, g.cwiseAbs().maxCoeff());
     const Eigen::MatrixXd& lw = w.lambda_i.at(0);
     const double change =
         last_lambda_.rows() == rows && last_lambda_.cols() == ns ? (lw - last_lambda_).cwiseAbs().maxCoeff() : INFINITY;
