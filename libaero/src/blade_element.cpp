@@ -47,8 +47,11 @@ SectionFlow section_flow(const SectionGeometry& st, const StationKinematics& k, 
     // Prandtl: F = (2/pi) acos(exp(-N (1 - r) / (2 r phi))), phi the inflow angle of the wind to the
     // rotor plane at the station (Johnson, Rotorcraft Aeromechanics, section 3.6).
     const double ut = std::abs(W.y()), up = std::abs(W.z());
-    const double phi = std::max(std::atan2(up, ut), 1e-4);
-    const double rb = std::max(std::hypot(f.x.x(), f.x.y()) / env.radius, 1e-6);
+    // Guards: an inflow angle of 1e-4 rad at least (no inflow at all would make the tip loss a step
+    // at r = R) and a station off the axis (r/R 1e-6 at least).
+    constexpr double kMinInflowAngle = 1e-4, kMinRadius = 1e-6;  // [rad], [-]
+    const double phi = std::max(std::atan2(up, ut), kMinInflowAngle);
+    const double rb = std::max(std::hypot(f.x.x(), f.x.y()) / env.radius, kMinRadius);
     if (rb >= 1.0) {
       f.tip_loss = 0.0;
     } else {

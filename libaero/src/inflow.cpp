@@ -65,7 +65,10 @@ double momentum_lambda0(double ct, const RotorFlow& f) {
     return vt > 0.0 ? 2.0 * vt + 2.0 * l * lam / vt : 0.0;
   };
   const double s = ct > 0.0 ? 1.0 : -1.0;
-  double outer = s * (std::sqrt(std::abs(ct) / 2.0) + std::abs(f.lambda_free) + std::abs(f.mu) + 1e-3);
+  // A bracket beyond the root: the hover value plus the flow terms, plus 1e-3 so that it is not 0.
+  constexpr double kBracketMargin = 1e-3;
+  constexpr double kStepRounding = 1e-16;  // Newton stops where its step is the rounding of the root
+  double outer = s * (std::sqrt(std::abs(ct) / 2.0) + std::abs(f.lambda_free) + std::abs(f.mu) + kBracketMargin);
   while (s * F(outer) <= 0.0) outer *= 2.0;  // F ~ 2 l^2 grows without bound
   double lo = std::min(0.0, outer), hi = std::max(0.0, outer);
   double l = outer;
@@ -79,7 +82,7 @@ double momentum_lambda0(double ct, const RotorFlow& f) {
     const double d = dF(l);
     double next = d != 0.0 ? l - fl / d : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (std::abs(next - l) <= 1e-16 * std::max(1.0, std::abs(l))) return next;
+    if (std::abs(next - l) <= kStepRounding * std::max(1.0, std::abs(l))) return next;  // to round-off
     l = next;
   }
   return l;

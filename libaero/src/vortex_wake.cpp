@@ -15,6 +15,10 @@
 #include "wake_model.hpp"
 
 namespace cbm::aero {
+namespace {
+// A lifting line's tip at r/R 1 to the rounding of its station positions [-].
+constexpr double kTipRounding = 1e-12;
+}  // namespace
 
 using wake::Model;
 using wake::Topology;
@@ -125,7 +129,7 @@ Dimensions check_inputs(const LiftingLine& ll, const RotorFlow& flow, int blades
   Dimensions d;
   d.stations = static_cast<int>(ll.r.size());
   if (d.stations < 1) fail(src, "vortex wake lifting line", "needs at least one station");
-  if (!(std::isfinite(ll.root) && std::isfinite(ll.tip)) || !(ll.root >= 0.0 && ll.root < ll.tip && ll.tip <= 1.0 + 1e-12))
+  if (!(std::isfinite(ll.root) && std::isfinite(ll.tip)) || !(ll.root >= 0.0 && ll.root < ll.tip && ll.tip <= 1.0 + kTipRounding))
     fail(src, "vortex wake lifting line", fmt::format("root {} and tip {} must satisfy 0 <= root < tip <= 1", ll.root, ll.tip));
   for (int i = 0; i < d.stations; ++i) {
     const double r = ll.r[static_cast<std::size_t>(i)];

@@ -10,6 +10,9 @@
 
 namespace cbm::section {
 namespace {
+// Airfoil coordinates closer than this [normalised chord] are one point repeated (files repeat the
+// leading or trailing-edge point; real neighbours are 1e-4 apart at least) [-].
+constexpr double kRepeatedPoint = 1e-12;
 
 struct NumberLine {
   int line = 0;  // 1-based line number in the file
@@ -27,7 +30,7 @@ bool parse_pair(const std::string& text, double& a, double& b) {
 Airfoil finish(Airfoil af, const std::string& source) {
   std::vector<Eigen::Vector2d> clean;
   for (const auto& p : af.points)
-    if (clean.empty() || (p - clean.back()).norm() > 1e-12) clean.push_back(p);
+    if (clean.empty() || (p - clean.back()).norm() > kRepeatedPoint) clean.push_back(p);  // a repeated point
   // Three points already make a closed outline (corners are kept, FORMATS.md section 1): a box
   // given as its four corners is a valid section.
   if (clean.size() < 3) throw InputError(source, "airfoil", "fewer than 3 distinct coordinate points");

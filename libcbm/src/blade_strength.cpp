@@ -15,6 +15,10 @@
 #include "cbm/output_file.hpp"
 
 namespace cbm {
+namespace {
+// A load row's r/R matches an analysed station within 1e-6 (positions written with six decimals) [-].
+constexpr double kLoadRowStationMatch = 1e-6;
+}  // namespace
 
 BladeStrength write_blade_strength(const AnalysedBlade& ab, std::span<const StationLoadCase> rows, const std::string& loads_file,
                                    const std::filesystem::path& dir, int jobs) {
@@ -31,7 +35,7 @@ BladeStrength write_blade_strength(const AnalysedBlade& ab, std::span<const Stat
   for (const StationLoadCase& row : rows) {
     std::size_t k = n;
     for (std::size_t i = 0; i < n; ++i)
-      if (std::abs(ab.stations[i].r - row.r) <= 1e-6) k = i;
+      if (std::abs(ab.stations[i].r - row.r) <= kLoadRowStationMatch) k = i;
     if (k == n) {
       std::string list;
       for (const auto& st : ab.stations) list += (list.empty() ? "" : ", ") + fmt::format("{:g}", st.r);

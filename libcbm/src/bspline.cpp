@@ -13,6 +13,11 @@
 #include "cbm/error.hpp"
 
 namespace cbm::section::detail {
+namespace {
+// OpenCASCADE's confusion tolerance for the interpolation points: points closer than this are
+// coincident (it rejects them); far below any airfoil point spacing [m].
+constexpr double kCoincidentPoints = 1e-12;
+}  // namespace
 
 struct BSpline2d::Impl {
   Handle(Geom2d_BSplineCurve) curve;
@@ -25,7 +30,7 @@ BSpline2d::BSpline2d(const std::vector<Eigen::Vector2d>& points, const std::stri
   auto impl = std::make_shared<Impl>();
   try {
     // Chord-length parametrisation (OCC default); tolerance only rejects coincident points.
-    Geom2dAPI_Interpolate interp(pts, periodic ? Standard_True : Standard_False, 1e-12);
+    Geom2dAPI_Interpolate interp(pts, periodic ? Standard_True : Standard_False, kCoincidentPoints);
     interp.Perform();
     if (!interp.IsDone()) throw InputError(source, "outer curve", "B-spline interpolation failed");
     impl->curve = interp.Curve();

@@ -10,6 +10,15 @@
 
 namespace cbm::section::detail {
 
+/// Curve parameters s in [0, 1) (normalised arc length) closer than this are the same parameter:
+/// the rounding of arc lengths inverted by Newton (1e-14) with margin, far below any element
+/// (1/4096 of the curve at the finest sampling) [-].
+inline constexpr double kParamRounding = 1e-12;
+/// A sampled parameter within this of a corner's, or of a break's, is the corner (breaks come from
+/// ply ends located by their own Newton, to about 1e-12; 1e-9 of the curve is 1e-5 mm on a 10 m
+/// chord) [-].
+inline constexpr double kParamMatch = 1e-9;
+
 /// Lengths below kRelative times the section's size are rounding, not geometry. Why 1e-9: the
 /// coordinates come from B-spline evaluation, Newton-inverted arc lengths and mitre offsets, whose
 /// rounding is about 1e-13 of the size (a few hundred operations of 1e-16 each); the thinnest ply of

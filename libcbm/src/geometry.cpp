@@ -9,11 +9,22 @@
 
 #include "bspline.hpp"
 #include "cbm/error.hpp"
+#include "geom_tolerance.hpp"
 #include "polyline.hpp"
 #include "cbm/core/constants.hpp"
 
 namespace cbm::section {
 namespace {
+
+using detail::GeomTolerance;
+using detail::kParamMatch;
+using detail::kParamRounding;
+// Points within 1e-7 of a piece's chord length squared (a sagitta of about 1e-7 of the chord; the
+// rounding of coordinates written with 7 digits) make a straight piece, not a spline [-].
+constexpr double kStraightPiece = 1e-7;
+// A corner's parameter within this of 1 is the corner at 0 (the wrap of the closed curve, to the
+// rounding of one division) [-].
+constexpr double kWrapRounding = 1e-15;
 
 using Eigen::Vector2d;
 
@@ -193,7 +204,7 @@ void add_coordinate_pieces(OuterCurve::Impl& impl, const std::vector<Vector2d>& 
       straight = true;
       for (const Vector2d& p : pts) {
         const Vector2d d = p - pts.front();
-        straight = straight && std::abs(chord.x() * d.y() - chord.y() * d.x()) <= 1e-7 * chord.squaredNorm();
+        straight = straight && std::abs(chord.x() * d.y() - chord.y() * d.x()) <= kStraightPiece * chord.squaredNorm();
       }
     }
     Piece p;
@@ -209,7 +220,7 @@ void add_coordinate_pieces(OuterCurve::Impl& impl, const std::vector<Vector2d>& 
   for (double st : impl.start) {
     double c = (st - impl.origin) / impl.total;
     c -= std::floor(c);
-    impl.corner_s.push_back(c >= 1.0 - 1e-15 ? 0.0 : c);
+    impl.corner_s.push_back(c >= 1.0 - kWrapRounding ? 0.0 : c);
   }
   std::sort(impl.corner_s.begin(), impl.corner_s.end());
   if (all_straight) {
@@ -272,7 +283,7 @@ OuterCurve::OuterCurve(const OuterSpec& spec, const std::string& source) {
         pts.push_back(rotate({(spec.pitch_axis - q.x()) * spec.chord, q.y() * spec.chord}, spec.twist_deg));
       // One closed cycle of points: a last point on the first one closes a sharp trailing edge; any
       // other gap (blunt or open trailing edge) is closed by the straight chord back to s = 0.
-      if ((pts.front() - pts.back()).norm() <= 1e-9 * spec.chord) pts.pop_back();
+      if ((pts.front() - pts.back()).norm() <= GeomTolerance::kRelative * spec.chord) pts.pop_back();
       add_coordinate_pieces(*impl, pts, source);
       break;
     }
@@ -283,7 +294,7 @@ OuterCurve::OuterCurve(const OuterSpec& spec, const std::string& source) {
   for (int i = 0; i < nd; ++i) ds.push_back(static_cast<double>(i) / nd);
   for (double c : impl->corner_s) ds.push_back(c);
   std::sort(ds.begin(), ds.end());
-  ds.erase(std::unique(ds.begin(), ds.end(), [](double a, double b) { return b - a < 1e-12; }), ds.end());
+  ds.erase(std::unique(ds.begin(), ds.end(), [](double a, double b) { return b - a < kParamRounding; }), ds.end());
   for (double s : ds) {
     impl->dense.push_back(impl->point(s));
     impl->dense_s.push_back(s);
@@ -299,8 +310,8 @@ OuterCurve::OuterCurve(const OuterSpec& spec, const std::string& source) {
     // every other point (corners kept in both) removes that term.
     std::vector<Vector2d> half;
     for (std::size_t i = 0; i < ds.size(); ++i) {
-      const bool corner =
-          std::any_of(impl->corner_s.begin(), impl->corner_s.end(), [&](double c) { return std::abs(c - ds[i]) < 1e-12; });
+      const bool corner = std::any_of(impl->corner_s.begin(), impl->corner_s.end(),
+                                      [&](double c) { return std::abs(c - ds[i]) < kParamRounding; });
       if (i % 2 == 0 || corner) half.push_back(impl->dense[i]);
     }
     impl->area_m2 = -a + (-a + signed_area(half)) / 3.0;
@@ -336,8 +347,8 @@ SampledCurve OuterCurve::sample(int edges, const std::vector<double>& breaks) co
   std::sort(b.begin(), b.end());
   std::vector<double> u;
   for (double x : b)
-    if (u.empty() || x - u.back() > 1e-9) u.push_back(x);
-  if (u.size() > 1 && 1.0 - u.back() <= 1e-9) u.pop_back();
+    if (u.empty() || x - u.back() > kParamMatch) u.push_back(x);
+  if (u.size() > 1 && 1.0 - u.back() <= kParamMatch) u.pop_back();
   SampledCurve out;
   out.length = impl_->total;
   for (std::size_t j = 0; j < u.size(); ++j) {
@@ -349,7 +360,7 @@ SampledCurve OuterCurve::sample(int edges, const std::vector<double>& breaks) co
       out.points.push_back(point(s));
       bool corner = false;
       if (k == 0)
-        for (double c : impl_->corner_s) corner = corner || std::abs(c - s) < 1e-9;
+        for (double c : impl_->corner_s) corner = corner || std::abs(c - s) < kParamMatch;
       out.corner.push_back(corner);
     }
   }

@@ -28,6 +28,10 @@
 
 namespace cbm::section::detail {
 namespace {
+// Offset lines meet where the sine of their angle exceeds the rounding of their directions [-].
+constexpr double kParallelSine = 1e-12;
+}  // namespace
+namespace {
 
 using Eigen::Vector2d;
 
@@ -221,7 +225,7 @@ std::map<int, CornerEnd> corner_ends(const std::vector<int>& L, const std::vecto
         walked += ab.norm();
         // Intersection of segment A-B with the line F + u d.
         const double den = ab.x() * d.y() - ab.y() * d.x();
-        if (std::abs(den) <= 1e-12 * ab.norm()) {
+        if (std::abs(den) <= kParallelSine * ab.norm()) {
           wall.push_back(B);
           continue;
         }
@@ -524,7 +528,7 @@ void LayerStack::meeting_walls_in_steps(double s_near) {
     for (int q = 0; q < static_cast<int>(lp.v.size()) && now.size() >= 3; ++q)
       if (!fr[lp.v[q]].fixed) speed = std::max({speed, fr[lp.v[q]].dir.norm(), mitre_at(now, q, 0.25 * column).norm()});
     const double dstep = std::max(std::min(ls.thickness - done, 0.5 * column / speed), ls.thickness / kMinStepsFraction);
-    done = ls.thickness - done - dstep < 1e-9 * ls.thickness ? ls.thickness : done + dstep;
+    done = ls.thickness - done - dstep < GeomTolerance::kRelative * ls.thickness ? ls.thickness : done + dstep;
     for (int id : std::set<int>(lp.v.begin(), lp.v.end())) {
       Front& f = fr[id];
       if (f.fixed) continue;

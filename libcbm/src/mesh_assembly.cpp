@@ -9,6 +9,12 @@
 
 namespace cbm::section::detail {
 namespace {
+// A mitre ray longer than a unit normal by this is a real mitre (its square is 1 + tan^2 of the half
+// corner: 1e-6 is a corner of 0.1 deg), not a rounded unit vector [-].
+constexpr double kMitreStretch = 1e-6;
+// An element whose smallest Jacobian is below this fraction of its size squared is inverted or
+// degenerate (rounding of a well-shaped element's Jacobian is 1e-15 of it) [-].
+constexpr double kInvertedJacobian = 1e-12;
 
 using Eigen::Vector2d;
 
@@ -54,7 +60,7 @@ void collapse_needles(const NodeStore& store, const std::vector<Cell>& cells, st
   };
   auto on_corner_ray = [&](int v) {
     for (int r : store.rays_of[v])
-      if (store.rays[r].dir.squaredNorm() > 1.0 + 1e-6) return true;
+      if (store.rays[r].dir.squaredNorm() > 1.0 + kMitreStretch) return true;
     return false;
   };
   for (const Cell& cell : cells) {
@@ -284,7 +290,7 @@ void assemble_mesh(const AssemblyInput& in, SectionMesh& mesh, std::vector<int>&
       if (flat) break;
       bool valid = true;
       for (const Element& e : mesh.elements) {
-        if (min_jacobian(mesh, e) > 1e-12 * element_scale(mesh, e)) continue;
+        if (min_jacobian(mesh, e) > kInvertedJacobian * element_scale(mesh, e)) continue;
         valid = false;
         const int nc = e.type == ElementType::Quad8 ? 4 : 3;
         for (int i = 0; i < nc; ++i) frozen[e.nodes[i]] = 1, straight[e.nodes[nc + i] - corners] = 1;

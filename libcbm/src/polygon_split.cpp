@@ -4,8 +4,15 @@
 #include <numbers>
 
 #include "polyline.hpp"
+#include "cbm/core/constants.hpp"
+#include "geom_tolerance.hpp"
 
 namespace cbm::section::detail {
+namespace {
+// Split points within this fraction of the polygon's size of a vertex are the vertex (rounding of
+// the line-edge intersections, 1e-13; the geometric tolerance of the layering is 1e-9) [-].
+constexpr double kSplitRounding = 1e-10;
+}  // namespace
 
 double min_angle(const std::vector<Eigen::Vector2d>& p) {
   const std::size_t n = p.size();
@@ -41,7 +48,7 @@ std::vector<std::vector<int>> best_triangulation(const std::vector<int>& poly, c
       if (i == 0 && j == n - 1) continue;
       bool ok = in_cone(i, j) && in_cone(j, i);
       const Eigen::Vector2d d = P(j) - P(i);
-      const double len2 = std::max(d.squaredNorm(), 1e-300);
+      const double len2 = std::max(d.squaredNorm(), kTinyPositive);
       for (int e = 0; e < n && ok; ++e) {
         const int f = (e + 1) % n;
         if (e != i && e != j) {
@@ -93,7 +100,7 @@ std::vector<std::vector<int>> split_polygon(const std::vector<int>& poly, const 
   if (n == 3) return {poly};
   double scale = 0.0;
   for (std::size_t i = 0; i < n; ++i) scale = std::max(scale, (pos[poly[i]] - pos[poly[(i + 1) % n]]).squaredNorm());
-  const double eps = 1e-10 * scale;
+  const double eps = kSplitRounding * scale;
   if (n == 4) {
     bool convex = true;
     for (std::size_t i = 0; i < 4; ++i) convex &= orient(pos[poly[i]], pos[poly[(i + 1) % 4]], pos[poly[(i + 2) % 4]]) > eps;

@@ -1,10 +1,16 @@
 #include "polyline.hpp"
 #include "cbm/core/constants.hpp"
+#include "geom_tolerance.hpp"
 
 #include <algorithm>
 #include <numeric>
 
 namespace cbm::section::detail {
+namespace {
+// Cross products of two segments of the section's size below this fraction of it are parallel: the
+// rounding of coordinates (1e-16 relative) in a product of two differences [-].
+constexpr double kCrossRounding = 1e-14;
+}  // namespace
 
 bool segments_intersect(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, const Eigen::Vector2d& d,
                         double& t) {
@@ -12,12 +18,12 @@ bool segments_intersect(const Eigen::Vector2d& a, const Eigen::Vector2d& b, cons
   const double scale = std::max({r.squaredNorm(), q.squaredNorm(), kTinyPositive});
   const double denom = r.x() * q.y() - r.y() * q.x();
   const Eigen::Vector2d ac = c - a;
-  if (std::abs(denom) > 1e-14 * scale) {
+  if (std::abs(denom) > kCrossRounding * scale) {
     const double ta = (ac.x() * q.y() - ac.y() * q.x()) / denom;
     const double tc = (ac.x() * r.y() - ac.y() * r.x()) / denom;
     // Touching at an end point counts (with a rounding margin): offset polylines often fold back
     // exactly onto a vertex.
-    const double eps = 1e-9;
+    const double eps = GeomTolerance::kRelative;  // parameters on the segments, to the rounding of their ends
     if (ta >= -eps && ta <= 1.0 + eps && tc >= -eps && tc <= 1.0 + eps) {
       t = std::clamp(ta, 0.0, 1.0);
       return true;
@@ -25,7 +31,7 @@ bool segments_intersect(const Eigen::Vector2d& a, const Eigen::Vector2d& b, cons
     return false;
   }
   // Parallel: intersect only when collinear and overlapping.
-  if (std::abs(ac.x() * r.y() - ac.y() * r.x()) > 1e-14 * scale) return false;
+  if (std::abs(ac.x() * r.y() - ac.y() * r.x()) > kCrossRounding * scale) return false;
   const double rr = r.squaredNorm();
   if (rr == 0.0) return false;
   const double t0 = ac.dot(r) / rr, t1 = (d - a).dot(r) / rr;
@@ -47,7 +53,7 @@ std::vector<std::pair<int, int>> self_intersections(const std::vector<Eigen::Vec
   // Edges shorter than this are rounding (a point listed twice up to the last digits, a closing
   // point repeating the first one): their end points are one vertex, and the edges on both sides
   // of them meet there without crossing.
-  const double tiny = 1e-9 * std::max(hi - lo, yhi - ylo);
+  const double tiny = GeomTolerance::kRelative * std::max(hi - lo, yhi - ylo);
   std::vector<double> len(n);
   for (int i = 0; i < n; ++i) len[i] = (poly[(i + 1) % n] - poly[i]).norm();
   std::vector<int> order;
@@ -71,7 +77,7 @@ std::vector<std::pair<int, int>> self_intersections(const std::vector<Eigen::Vec
     return false;
   };
   // Edges closer than rounding in x must still meet (touching is an intersection).
-  const double slack = 1e-9 * (hi - lo);
+  const double slack = GeomTolerance::kRelative * (hi - lo);
   std::vector<int> active;
   for (int e : order) {
     const double x0 = xmin(e) - slack;

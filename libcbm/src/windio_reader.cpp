@@ -8,6 +8,7 @@
 // offset_y_ref_axis, elastic_properties_mb.stiffness_matrix, hub cone_angle in deg).
 #include "windio_reader.hpp"
 #include "cbm/core/constants.hpp"
+#include "geom_tolerance.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -127,7 +128,8 @@ std::vector<double> default_stations(const YAML::Node& blade) {
   if (grid && grid.IsSequence())
     for (const auto& v : grid) out.push_back(v.as<double>());
   if (out.empty())
-    for (int k = 0; k * kDefaultStationStep <= 1.0 + 1e-12; ++k) out.push_back(std::min(1.0, k * kDefaultStationStep));
+    for (int k = 0; k * kDefaultStationStep <= 1.0 + detail::kParamRounding; ++k)
+      out.push_back(std::min(1.0, k * kDefaultStationStep));
   return out;
 }
 

@@ -17,9 +17,11 @@
 #include "time_march.hpp"
 
 namespace cbm::dyn {
+namespace {
 // Times within 1 ns are equal: the histories' times are written with a few decimals, and a step
 // count must not round up for the last digit of duration / step [s].
 constexpr double kTimeRounding = 1e-9;
+}  // namespace
 namespace {
 
 using namespace detail;
