@@ -1,5 +1,7 @@
 #pragma once
 // Test rotors for the aeroelastic analysis.
+#include <algorithm>
+#include <cmath>
 #include <numbers>
 
 #include "blades.hpp"
@@ -24,6 +26,28 @@ inline HoverResult analyse_hover(const AeroRotor& r, const HoverSpec& h, const A
   return dyn::analyse_hover(r, r.in, h, o);
 }
 inline double solidity(const AeroRotor& r) { return dyn::solidity(r, r.in.aero); }
+
+/// Forward flight at mu with the controls given (trim none): theta0, theta1c 1 deg, theta1s, the
+/// shaft at -4 deg [deg].
+inline FlightSpec given_controls(double mu, double theta0_deg, double theta1s_deg) {
+  FlightSpec f;
+  f.mu = mu;
+  f.shaft_deg = -4;
+  f.trim.type = TrimType::None;
+  f.trim.theta0_deg = theta0_deg, f.trim.theta1c_deg = 1.0, f.trim.theta1s_deg = theta1s_deg;
+  f.trim.controls_given = true;
+  return f;
+}
+
+/// Largest |a - b| over the harmonics of the six hub-load components [N, N m].
+inline double hub_difference(const FlightResult& a, const FlightResult& b) {
+  double d = 0.0;
+  for (std::size_t c = 0; c < 6; ++c)
+    for (std::size_t n = 0; n < a.hub_fixed.c[c].cos.size(); ++n)
+      d = std::max({d, std::abs(a.hub_fixed.c[c].cos[n] - b.hub_fixed.c[c].cos[n]),
+                    std::abs(a.hub_fixed.c[c].sin[n] - b.hub_fixed.c[c].sin[n])});
+  return d;
+}
 
 /// Rigid uniform blade, flap hinge on the shaft (e = 0) and no lag hinge, rigid controls: the
 /// classical flapping blade (VALIDATION.md D1). Lock number gamma = rho a c R^4 / I_beta with

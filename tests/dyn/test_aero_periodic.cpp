@@ -18,15 +18,7 @@ using test::analyse_flight;
 using test::analyse_hover;
 using test::solidity;
 
-FlightSpec fixed_controls(double mu) {
-  FlightSpec f;
-  f.mu = mu;
-  f.shaft_deg = -4;
-  f.trim.type = TrimType::None;
-  f.trim.theta0_deg = 10, f.trim.theta1c_deg = 1.0, f.trim.theta1s_deg = -4.0;
-  f.trim.controls_given = true;
-  return f;
-}
+FlightSpec fixed_controls(double mu) { return test::given_controls(mu, 10.0, -4.0); }
 
 double flap_difference(const FlightResult& a, const FlightResult& b) {
   const double scale = std::hypot(a.beta1c_deg, a.beta1s_deg) + std::abs(a.beta0_deg);

@@ -31,6 +31,8 @@ namespace {
 
 using test::AeroRotor;
 using test::analyse_flight;
+using test::given_controls;
+using test::hub_difference;
 using Complex = std::complex<double>;
 
 /// One airframe mode with the hub shape `hub` (x, y, z, rx, ry, rz per unit coordinate), a pilot seat
@@ -66,26 +68,6 @@ std::shared_ptr<AirframeModel> three_modes(double mass_scale, double freq_scale)
   m->points.push_back(seat);
   validate_airframe(*m);
   return m;
-}
-
-FlightSpec given_controls(double mu) {
-  FlightSpec f;
-  f.mu = mu;
-  f.shaft_deg = -4;
-  f.trim.type = TrimType::None;
-  f.trim.theta0_deg = 8.0, f.trim.theta1c_deg = 1.0, f.trim.theta1s_deg = -4.0;
-  f.trim.controls_given = true;
-  return f;
-}
-
-/// Largest |a - b| over the harmonics of the six hub-load components [N, N m].
-double hub_difference(const FlightResult& a, const FlightResult& b) {
-  double d = 0.0;
-  for (std::size_t c = 0; c < 6; ++c)
-    for (std::size_t n = 0; n < a.hub_fixed.c[c].cos.size(); ++n)
-      d = std::max({d, std::abs(a.hub_fixed.c[c].cos[n] - b.hub_fixed.c[c].cos[n]),
-                    std::abs(a.hub_fixed.c[c].sin[n] - b.hub_fixed.c[c].sin[n])});
-  return d;
 }
 
 std::string fmt_c(Complex c) {
@@ -145,7 +127,7 @@ TEST(AirframeCoupling, TwoDegreesOfFreedomClosedForm) {
   r.in.aero.lifting_line.root_cutout = 0.3;
   const double W = r.nominal_rpm * 2.0 * std::numbers::pi / 60.0, w = 3.0 * W;
   const double m_r = 3 * 10.0 * r.blade.radius;  // 10 kg/m over the blade
-  const FlightSpec f = given_controls(0.25);
+  const FlightSpec f = given_controls(0.25, 8.0, -4.0);
   AeroelasticOptions o;
   o.elements = 8;
   const FlightResult free = analyse_flight(r, f, o);
@@ -197,7 +179,7 @@ TEST(AirframeCoupling, TheAirDampsTheHubsPlunge) {
   const double W = r.nominal_rpm * 2.0 * std::numbers::pi / 60.0, w = 3.0 * W, R = r.blade.radius;
   const double m_r = 3 * 10.0 * R, r0 = 0.3 * R;
   const double Ca = 3 * 0.5 * r.in.aero.air.density * 0.3 * 5.73 * W * (R * R - r0 * r0) / 2.0;
-  FlightSpec f = given_controls(0.2);
+  FlightSpec f = given_controls(0.2, 8.0, -4.0);
   f.trim.theta0_deg = 4.0, f.trim.theta1s_deg = -2.0;  // small angles
   AeroelasticOptions o;
   o.elements = 8;
@@ -227,7 +209,7 @@ TEST(AirframeCoupling, NominalDifferencesReproduceIdenticalBlades) {
   // one blade heavier puts 1/rev on the hub and the airframe responds at 1/rev.
   AeroRotor r = test::elastic_rotor(aero::InflowKind::PittPeters, 4);
   r.in.airframe = three_modes(1.0, 1.0);
-  const FlightSpec f = given_controls(0.25);
+  const FlightSpec f = given_controls(0.25, 8.0, -4.0);
   AeroelasticOptions o;
   o.elements = 12;
   o.coupled = true;
@@ -262,7 +244,7 @@ TEST(AirframeCoupling, RefusesWhatItCannotSolve) {
   AeroelasticOptions o;
   o.elements = 8;
   o.coupled = true;
-  const FlightSpec f = given_controls(0.2);
+  const FlightSpec f = given_controls(0.2, 8.0, -4.0);
   try {
     analyse_flight(r, f, o);
     ADD_FAILURE() << "no airframe accepted";
@@ -279,7 +261,7 @@ TEST(AirframeCoupling, HarmonicBalanceAgainstTimeMarching) {
   // not trim) on the three-mode airframe, the air seeing the hub move; the same linearised models.
   AeroRotor r = test::elastic_rotor(aero::InflowKind::PittPeters, 4);
   r.in.airframe = three_modes(1.0, 1.0);
-  const FlightSpec f = given_controls(0.25);
+  const FlightSpec f = given_controls(0.25, 8.0, -4.0);
   AeroelasticOptions o;
   o.elements = 12;
   o.coupled = true;

@@ -26,16 +26,8 @@ namespace {
 using namespace cbm::aero;
 using test::AeroRotor;
 using test::analyse_flight;
-
-FlightSpec given_controls(double mu, double theta0_deg, double theta1s_deg) {
-  FlightSpec f;
-  f.mu = mu;
-  f.shaft_deg = -4;
-  f.trim.type = TrimType::None;
-  f.trim.theta0_deg = theta0_deg, f.trim.theta1c_deg = 1.0, f.trim.theta1s_deg = theta1s_deg;
-  f.trim.controls_given = true;
-  return f;
-}
+using test::given_controls;
+using test::hub_difference;
 
 /// A wind-tunnel trim (thrust and zero 1/rev flapping) at mu, shaft angle [deg] and CT.
 FlightSpec wind_tunnel(double mu, double shaft_deg, double ct) {
@@ -45,16 +37,6 @@ FlightSpec wind_tunnel(double mu, double shaft_deg, double ct) {
   f.trim.type = TrimType::WindTunnel;
   f.trim.ct = ct;
   return f;
-}
-
-/// Largest |a - b| over the harmonics of the six hub-load components [N, N m].
-double hub_difference(const FlightResult& a, const FlightResult& b) {
-  double d = 0.0;
-  for (std::size_t c = 0; c < 6; ++c)
-    for (std::size_t n = 0; n < a.hub_fixed.c[c].cos.size(); ++n)
-      d = std::max({d, std::abs(a.hub_fixed.c[c].cos[n] - b.hub_fixed.c[c].cos[n]),
-                    std::abs(a.hub_fixed.c[c].sin[n] - b.hub_fixed.c[c].sin[n])});
-  return d;
 }
 
 TEST(Dissimilar, NominalDifferencesReproduceIdenticalBlades) {
