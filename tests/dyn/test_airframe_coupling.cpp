@@ -239,6 +239,46 @@ TEST(AirframeCoupling, NominalDifferencesReproduceIdenticalBlades) {
   EXPECT_GT(h1, 1e-3 * a4);
 }
 
+TEST(AirframeCoupling, ClockwiseRotorOnTheMirroredAirframe) {
+  // The mirror image (y -> -y) of a counterclockwise rotor on an airframe is the clockwise rotor on
+  // the mirrored airframe (hub shapes x, -y, z, -rx, ry, -rz; points x, -y, z; hub_to_airframe
+  // conjugated): the same accelerations, the lateral ones mirrored.
+  AeroRotor r = test::elastic_rotor(aero::InflowKind::PittPeters, 4);
+  // A mode that moves the hub laterally and vertically at once: no mirror symmetry of its own (each
+  // mode of three_modes alone is symmetric or antisymmetric, which a sign of its coordinate absorbs).
+  auto asym = std::make_shared<AirframeModel>(*three_modes(1.0, 1.0));
+  asym->hub_shapes.col(0) << 0.05, 0.4, 1.0, 0.2, 0.1, 0.03;
+  asym->points[0].shapes.col(0) << 0.1, 0.3, 1.2;
+  validate_airframe(*asym);
+  r.in.airframe = asym;
+  const FlightSpec f = given_controls(0.25, 8.0, -4.0);
+  AeroelasticOptions o;
+  o.elements = 12;
+  o.coupled = true;
+  const FlightResult ccw = analyse_flight(r, f, o);
+  ASSERT_TRUE(ccw.converged);
+  auto m = std::make_shared<AirframeModel>(*r.in.airframe);
+  const Eigen::Vector3d mv(1, -1, 1), mr(-1, 1, -1);
+  for (int i = 0; i < m->modes(); ++i) {
+    m->hub_shapes.col(i).head<3>() = m->hub_shapes.col(i).head<3>().cwiseProduct(mv);
+    m->hub_shapes.col(i).tail<3>() = m->hub_shapes.col(i).tail<3>().cwiseProduct(mr);
+  }
+  m->points[0].shapes = mv.asDiagonal() * m->points[0].shapes;
+  m->hub_to_airframe = mv.asDiagonal() * m->hub_to_airframe * mv.asDiagonal();
+  validate_airframe(*m);
+  r.in.airframe = m;
+  r.in.aero.clockwise = true;
+  const FlightResult cw = analyse_flight(r, f, o);
+  ASSERT_TRUE(cw.converged);
+  const PointHarmonic& a = ccw.vibration->points[0].harmonics[0];
+  const PointHarmonic& b = cw.vibration->points[0].harmonics[0];
+  for (int c = 0; c < 3; ++c) {
+    const double sign = c == 1 ? -1.0 : 1.0;
+    EXPECT_NEAR(b.accel_g[c].cos, sign * a.accel_g[c].cos, 1e-9 * a.accel_g[2].amplitude()) << c;
+    EXPECT_NEAR(b.accel_g[c].sin, sign * a.accel_g[c].sin, 1e-9 * a.accel_g[2].amplitude()) << c;
+  }
+}
+
 TEST(AirframeCoupling, RefusesWhatItCannotSolve) {
   AeroRotor r = test::elastic_rotor(aero::InflowKind::PittPeters, 4);
   AeroelasticOptions o;
