@@ -72,6 +72,8 @@ struct StationPosition {
   double rb = 0.0;    // distance from the shaft over R [-]
   double dpsi = 0.0;  // azimuth of the point minus the blade azimuth [rad]
 };
+/// The position of the station's deflected aerodynamic centre (X0 + u + R(psi) x2_ac e2) at one instant: its
+/// distance from the shaft over `radius` (R [m]) and its azimuth atan2(y, x) in the rotating frame [rad].
 StationPosition station_position(const SectionGeometry& st, const StationKinematics& k, double radius);
 
 struct StationLoads {

@@ -40,6 +40,8 @@ namespace cbm::aero {
 /// wake_inflow.hpp) adds the wake's induced field less lambda_0, frozen per outer iteration, so that the
 /// periodic Newton keeps momentum theory's stiffness of the inflow against the thrust.
 enum class InflowKind { Prescribed, Uniform, Linear, PittPeters, PetersHe, VortexWake };
+/// The name used in files and messages (FORMATS.md section 7): "prescribed", "uniform", "linear", "pitt_peters",
+/// "peters_he", "vortex_wake".
 const char* to_string(InflowKind k);
 
 struct InflowSpec {
@@ -57,6 +59,7 @@ class InflowModel {
  public:
   InflowModel(const InflowSpec& spec, int blades);
 
+  /// The spec the model was built from.
   const InflowSpec& spec() const { return spec_; }
   /// Number of states (0 prescribed, 1 uniform and linear, 3 Pitt-Peters, Peters-He by harmonics).
   int size() const;
@@ -92,6 +95,8 @@ class InflowModel {
   struct FlowParameters {
     double lambda_m = 0.0, lambda = 0.0, VT = 0.0, V = 0.0, X = 0.0;
   };
+  /// The flow parameters (above) at the state x and the free stream `flow` (Prescribed: lambda_m is its lambda_i).
+  /// Throws cbm::InputError when x does not have size() entries.
   FlowParameters flow_parameters(const Eigen::VectorXd& x, const RotorFlow& flow) const;
   /// The gain matrix L(X) of the dynamic models (size() x size(), rows: inflow states, columns:
   /// forcing entries), X = tan(chi / 2); empty for the algebraic models. g(x) = V L^-1 x with V the

@@ -16,7 +16,9 @@ namespace cbm::aero {
 struct SpanTable {
   std::vector<double> r;       // r/R, strictly increasing [-]
   std::vector<double> values;  // same length
+  /// The value at r/R [-]: linear between the points, the end values outside; 0 for an empty table.
   double at(double r) const;
+  /// True when the table has no points (not given).
   bool empty() const { return r.empty(); }
 };
 

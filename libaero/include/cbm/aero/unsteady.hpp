@@ -75,6 +75,9 @@ struct DynamicStallTable {
   std::vector<double> mach;                 // strictly increasing [-]
   std::vector<DynamicStallConstants> rows;  // as many as mach
   std::string source;                       // where they came from (for messages and outputs)
+  /// The constants at Mach number `mach` [-]: linear between rows, the end rows outside (an optional constant
+  /// is interpolated when both rows give it, else taken from the nearer row). Throws cbm::InputError(source,
+  /// "dynamic_stall") when there are no rows or not one Mach number per row.
   DynamicStallConstants at(double mach) const;
 };
 

@@ -70,6 +70,7 @@ enum class PrescribedWake {
   Landgrebe,  // Landgrebe (1972) tip-vortex contraction and descent; hover only
   Rigid,      // helix carried by the free stream and the momentum (Glauert) inflow, no contraction
 };
+/// The name used in files and messages: "automatic", "landgrebe", "rigid".
 const char* to_string(PrescribedWake p);
 
 /// How the free wake moves its near wake (the ages up to near_wake_deg).
@@ -78,6 +79,7 @@ enum class NearWake {
             // passage at the lifting line does not shake the tip vortex's release)
   Edge,     // with the induced velocity at the lifting-line edge where each marker was shed
 };
+/// The name used in files and messages: "carried", "edge".
 const char* to_string(NearWake n);
 
 /// The `inflow` block of `model: vortex_wake` (first four keys) and the solver settings.
@@ -224,7 +226,9 @@ class VortexWake {
 
   /// The geometry of the last update (empty before the first).
   WakeGeometry geometry() const;
+  /// The spec the wake was built from.
   const WakeSpec& spec() const { return spec_; }
+  /// The rotor the wake was built for.
   const WakeRotor& rotor() const { return rotor_; }
 
   /// Markers and segments a wake of this spec needs for `stations` stations on `lifting_lines` lines,
@@ -235,6 +239,8 @@ class VortexWake {
     long long segments = 0;
     long long bytes = 0;
   };
+  /// The estimate for `blades` blades and `lifting_lines` lifting lines (1: identical blades; N: dissimilar) of
+  /// `stations` stations each; `axisymmetric`: one time slice (hover) instead of one per azimuth step.
   static Size size(const WakeSpec& spec, int blades, int lifting_lines, int stations, bool axisymmetric);
 
  private:

@@ -61,8 +61,11 @@ double core_radius(const CoreGrowth& g, double zeta);
 struct VortexSegments {
   std::vector<double> ax, ay, az, bx, by, bz, strength, core4;
 
+  /// Number of segments.
   std::size_t size() const { return ax.size(); }
+  /// Removes every segment (the arrays keep their capacity).
   void clear();
+  /// Reserves room for n segments in every array.
   void reserve(std::size_t n);
   /// Appends the segment a -> b of circulation gamma and core radius rc (> 0).
   void add(const Vector3d& a, const Vector3d& b, double gamma, double rc);

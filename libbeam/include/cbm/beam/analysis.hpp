@@ -48,8 +48,11 @@ class SectionSolver {
   SectionSolver(SectionSolver&&) noexcept;
   SectionSolver& operator=(SectionSolver&&) noexcept;
 
+  /// The sectional properties of the mesh.
   const SectionProperties& properties() const;
+  /// CPU times and sizes of the assembly, factorisation and solution.
   const AnalysisTimings& timings() const;
+  /// The mesh the solver was built from.
   const SectionMesh& mesh() const;
 
   /// 3-D strains and stresses for the sectional loads (F1, F2, F3, M1, M2, M3) [N, N m] acting at

@@ -9,6 +9,7 @@
 
 namespace cbm::beam {
 
+/// Writes the header row and one row per gauss point of `fields` (the columns above) to `out`.
 void write_recovery_csv(const RecoveredFields& fields, std::ostream& out);
 /// Throws InputError naming the file when it cannot be written.
 void write_recovery_csv(const RecoveredFields& fields, const std::string& path);

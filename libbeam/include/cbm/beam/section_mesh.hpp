@@ -16,9 +16,13 @@ namespace cbm::beam {
 /// column 4 = 0); Quad8/Quad9 mid-side nodes 4 (1-2), 5 (2-3), 6 (3-4), 7 (4-1) and Quad9 centre 8.
 enum class ElementType { Tri3, Tri6, Quad4, Quad8, Quad9 };
 
+/// Nodes of an element of this type (3, 6, 4, 8, 9).
 int node_count(ElementType t);
+/// Corner nodes of an element of this type (3 for triangles, 4 for quadrilaterals).
 int corner_count(ElementType t);
+/// True for the quadratic types (Tri6, Quad8, Quad9).
 bool is_quadratic(ElementType t);
+/// The name used in messages, e.g. "6-node triangle".
 const char* to_string(ElementType t);
 
 struct Element {

@@ -29,6 +29,7 @@ struct SectionProperties {
   ElementOrder order = ElementOrder::Linear;
 };
 
+/// The name used in files and messages (FORMATS.md section 4): "linear", "quadratic", "mixed".
 const char* to_string(ElementOrder o);
 
 }  // namespace cbm::beam

@@ -170,9 +170,12 @@ class SectionStrength {
   /// All points, as SectionSolver::recover returns them (gauss then nodes), from the unit fields.
   RecoveredFields fields(const Vector6d& loads) const;
 
+  /// The mesh of the solved section.
   const SectionMesh& mesh() const;
+  /// The layers the results are summarised over (given, or default_layers of the mesh).
   const StrengthLayers& layers() const;
   int points() const;  // evaluation points (integration points and nodes)
+  /// The element an evaluation point (0 .. points() - 1) belongs to.
   int point_element(int point) const;
   Vector2d point_x(int point) const;   // (x2, x3) [m]
   bool evaluated(int material) const;  // the material has strengths
@@ -198,6 +201,8 @@ struct StrengthEnvelope {
   CriticalPoint critical;                      // the overall critical point
   Criterion criterion = Criterion::MaxStress;  // of the critical point
   int load_case = -1;                          // of the critical point
+  /// Folds in the results of load case `load_case` (with per-element results): each element's smallest ratio
+  /// over the criteria, and the critical point, criterion and case when its ratio is below the one so far.
   void add(const LoadCaseStrength& r, int load_case);
 };
 

@@ -27,15 +27,19 @@ struct StationLoadCase {
   LoadCase load;
   int line = 0;  // line in the file (for messages)
 };
+/// Reads the station load cases of the file `path`, or of `text` with `source` naming it in messages.
 std::vector<StationLoadCase> read_station_load_cases(const std::string& path);
 std::vector<StationLoadCase> parse_station_load_cases(const std::string& text, const std::string& source);
 
 /// All load cases of one section. Per-element rows go to `csv` (if not null, header first) as each
-/// case is evaluated, so memory is that of one case; the returned summaries keep no elements.
+/// block of cases is evaluated (up to 32 at a time), so memory is that of one block; the returned
+/// summaries keep no elements.
 struct SectionStrengthRun {
   std::vector<LoadCaseStrength> cases;  // critical and per-layer results; `elements` empty
   StrengthEnvelope envelope;            // smallest ratio per element over all cases and criteria
 };
+/// Evaluates `cases` in order (load case k = index in `cases`), in blocks of up to 32 cases per pass over the
+/// section: the header and each block's per-element rows go to `csv` when given, and fold into the envelope.
 SectionStrengthRun run_strength(const SectionStrength& s, std::span<const LoadCase> cases, std::ostream* csv = nullptr);
 
 /// The CSV columns: load_case, element (0-based), region, layer, material, x2, x3 (the element's
@@ -76,6 +80,7 @@ struct SummaryCriterion {
   const char* key;  // "max_stress", "max_strain", "tsai_hill", "tsai_wu", "hashin"
   std::vector<Criterion> of;
 };
+/// The five summary criteria in the order the JSON lists them (hashin: HashinFibre and HashinMatrix).
 const std::vector<SummaryCriterion>& summary_criteria();
 
 }  // namespace cbm::beam

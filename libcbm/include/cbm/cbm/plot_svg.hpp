@@ -16,6 +16,8 @@ struct PlotSpec {
   std::vector<PlotSeries> series;
 };
 
+/// An SVG document [px] of the series against x (markers at the points, a legend on the right, ticks at round
+/// values; whole decades on a log y axis, where values <= 0 are clamped to a tiny positive number).
 std::string line_plot_svg(const PlotSpec& plot, int width_px = 800, int height_px = 480);
 
 }  // namespace cbm::section

@@ -31,6 +31,8 @@ struct SectionAnalysis {
   std::vector<std::string> warnings;   // the reader's and the mesher's, one line each
   double mesh_s = 0.0, solve_s = 0.0;  // wall times of topology + mesh and of the solve [s]
 };
+/// Reads the layup file, meshes it with `options` and solves it, keeping every stage. Throws InputError
+/// naming the file and the item on bad input (a directory included).
 SectionAnalysis analyse_section(const std::string& layup_path, const MeshOptions& options);
 /// The same from a layup already read (SectionSpec::warnings are carried over).
 SectionAnalysis analyse_section(SectionSpec spec, const MeshOptions& options);
@@ -49,6 +51,9 @@ struct SectionStrengthResult {
   std::vector<std::string> warnings;  // materials without strengths, suspicious strengths
   double seconds = 0.0;               // recovery, criteria and CSV [s]
 };
+/// Evaluates the load cases on the section (run_strength); with `base` the per-element CSV is written as the
+/// cases run, then the JSON and the picture. Throws InputError for invalid strengths, non-finite loads or
+/// output files that cannot be written.
 SectionStrengthResult section_strength(const SectionAnalysis& section, std::span<const LoadCase> cases,
                                        const std::string& base = "");
 

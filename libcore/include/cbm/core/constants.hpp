@@ -10,6 +10,7 @@ inline constexpr double kRadToDeg = 180.0 / std::numbers::pi;  // [deg/rad]
 /// Degrees to radians and back, rounded as deg * pi / 180 and rad * 180 / pi (the form every library
 /// used before these were shared, so that results stay the same to the last bit).
 constexpr double deg_to_rad(double deg) { return deg * kPi / 180.0; }
+/// Radians [rad] to degrees [deg]: rad * 180 / pi.
 constexpr double rad_to_deg(double rad) { return rad * 180.0 / kPi; }
 inline constexpr double kStandardGravity = 9.80665;  // standard acceleration of gravity, 1 g [m/s^2]
 

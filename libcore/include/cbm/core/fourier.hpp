@@ -16,15 +16,20 @@ class FourierBasis {
   FourierBasis(std::vector<int> harmonics, int samples);
 
   int size() const { return static_cast<int>(2 * harmonics_.size() - 1); }  // coefficients
+  /// Number of grid points [-].
   int samples() const { return static_cast<int>(psi_.size()); }
+  /// The harmonics of the series, ascending from 0.
   const std::vector<int>& harmonics() const { return harmonics_; }
+  /// Azimuth of grid point j, 2 pi j / samples() [rad].
   double psi(int j) const { return psi_[static_cast<std::size_t>(j)]; }
   /// Harmonic number of coefficient i (0 for the mean).
   int harmonic_of(int i) const { return i == 0 ? 0 : harmonics_[static_cast<std::size_t>((i + 1) / 2)]; }
 
   /// Synthesis: S(j, i) = basis function i at psi_j; S1 and S2 its first and second derivatives in psi.
   const Eigen::MatrixXd& S() const { return S_; }
+  /// dS/dpsi (samples x size()).
   const Eigen::MatrixXd& S1() const { return S1_; }
+  /// d^2 S/dpsi^2 (samples x size()).
   const Eigen::MatrixXd& S2() const { return S2_; }
   /// Analysis: P (size x samples) with P S = I (the discrete Fourier coefficients).
   const Eigen::MatrixXd& P() const { return P_; }

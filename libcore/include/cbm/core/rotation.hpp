@@ -12,6 +12,7 @@
 
 namespace cbm {
 
+/// The skew-symmetric cross-product matrix of v ("hat" above): skew(v) w = v x w.
 inline Matrix3d skew(const Vector3d& v) {
   Matrix3d h;
   h << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
@@ -23,6 +24,8 @@ struct RotationAndTangent {
   Matrix3d T;
 };
 
+/// R(psi) and T(psi) of the rotation vector psi [rad] by the formulas above (their series in |psi|^2 when
+/// |psi|^2 < 1e-6, where the closed forms lose precision).
 inline RotationAndTangent rotation_and_tangent(const Vector3d& psi) {
   const double s = psi.squaredNorm();
   double a, b, c;

@@ -27,9 +27,12 @@ inline constexpr std::size_t kMaxYamlNodes = 2'000'000;
 class StrictYaml {
  public:
   StrictYaml(std::string file, std::vector<std::string>* warnings) : file_(std::move(file)), warnings_(warnings) {}
+  /// The file the errors and warnings name.
   const std::string& file() const { return file_; }
 
+  /// Throws InputError(file(), item, problem).
   [[noreturn]] void fail(const std::string& item, const std::string& problem) const;
+  /// Adds "file: text" to the warnings (once: a repeated warning is dropped; nothing when there is no list).
   void warn(const std::string& text) const;
 
   /// A finite number at `path`.
@@ -73,6 +76,8 @@ class KeySchema {
   void check(const YAML::Node& root, const StrictYaml& ctx) const;
 
  private:
+  /// check() of one mapping n at schema level `level`, shown in warnings as the key path `shown`; recurses
+  /// into mappings and list entries ("[]" levels) except the opaque blocks. Not a mapping or unknown level: nothing.
   void check_map(const YAML::Node& n, const std::string& level, const std::string& shown, const StrictYaml& ctx) const;
   std::map<std::string, std::set<std::string>> keys_;
   std::set<std::string> blocks_;  // "level.key" of opaque blocks

@@ -44,7 +44,9 @@ struct Group {
 struct Axes {
   double x0, y0, w, h;            // pixel box
   double xmin, xmax, ymin, ymax;  // data range
+  /// Pixel x of data x (linear over the box) [px].
   double px(double x) const { return x0 + (x - xmin) / (xmax - xmin) * w; }
+  /// Pixel y of data y, upward in the data, downward on the page [px].
   double py(double y) const { return y0 + h - (y - ymin) / (ymax - ymin) * h; }
 };
 
@@ -71,12 +73,14 @@ struct AxesStyle {
   std::string grid = "#e0e0e0", frame = "#000", background = "none";
   int xlabel_size = 13, ylabel_size = 12;                                            // [px]
   double xtick_dy = 16, ytick_dx = 6, ytick_dy = 4, xlabel_dy = 34, ylabel_dx = 42;  // offsets from the box [px]
+  /// The compact style with about x_ticks and y_ticks intervals.
   static AxesStyle compact(int x_ticks, int y_ticks);
 };
 
 class Svg {
  public:
   Svg(double width, double height);
+  /// A line from (x1, y1) to (x2, y2) [px] in `colour`, `width` [px] wide; `dash`: stroke-dasharray, "" solid.
   void line(double x1, double y1, double x2, double y2, const std::string& colour, double width = 1.0,
             const std::string& dash = "");
   /// A line with paint.stroke, stroke_width, dash and fixed_width (no stroke attributes when

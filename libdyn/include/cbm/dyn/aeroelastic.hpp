@@ -51,6 +51,7 @@ struct FlightStart {
   std::vector<std::vector<aero::AirfoilCoefficients>> increments;  // [grid azimuth][station]
   std::vector<aero::UnsteadyState> sections;                       // [station], at psi = 0
 };
+/// The name used in files and messages: "harmonic_balance", "time_marching".
 const char* to_string(PeriodicMethod m);
 
 struct AeroelasticOptions {
@@ -99,6 +100,7 @@ struct AeroelasticOptions {
 
 struct HarmonicSet {  // harmonics 0..H of one signal (cos[0] is the mean, sin[0] = 0)
   std::vector<double> cos, sin;
+  /// Amplitude of harmonic n, hypot(cos[n], sin[n]) (std::out_of_range beyond the harmonics).
   double amplitude(std::size_t n) const;
 };
 
@@ -247,6 +249,7 @@ struct HoverResult {
 struct Track {
   double mean_m = 0.0, split_m = 0.0;
 };
+/// The track of f: the mean and the highest less the lowest of FlightResult::tracking_tip_flap_m [m].
 Track track(const FlightResult& f);
 
 /// Hover: each collective [deg] of the list, or each thrust coefficient target (collective trimmed).

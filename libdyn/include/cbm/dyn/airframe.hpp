@@ -49,6 +49,7 @@ struct AirframeModel {
   Eigen::VectorXd damping;                              // critical damping ratio per mode, of the airframe without the rotor [-]
   Eigen::Matrix<double, 6, Eigen::Dynamic> hub_shapes;  // 6 x modes: x, y, z [m/m], rx, ry, rz [rad/m]
   std::vector<AirframePoint> points;
+  /// Number of modes (entries of freq_hz).
   int modes() const { return static_cast<int>(freq_hz.size()); }
 };
 
@@ -133,6 +134,7 @@ AirframeModes with_mode_changes(const AirframeModes& modes, const std::vector<Mo
 /// a cos(n psi) + b sin(n psi) = amplitude cos(n psi - phase).
 struct Phasor {
   double cos = 0.0, sin = 0.0;
+  /// hypot(cos, sin), in the units of the two parts.
   double amplitude() const;
   double phase_deg() const;  // atan2(sin, cos) [deg], in (-180, 180]
 };

@@ -57,6 +57,7 @@ struct NonstructuralMass {
   double mass = 0.0;               // [kg/m] distributed, [kg] lumped
   double x2 = 0.0, x3 = 0.0;       // [m]
   double torsional_inertia = 0.0;  // about its own mass centre: [kg m^2/m] distributed, [kg m^2] lumped
+  /// True for a lump (r0 = r1): mass [kg] and torsional_inertia [kg m^2] are then totals, not per length.
   bool lumped() const { return r1 == r0; }
 };
 

@@ -48,11 +48,17 @@ struct FanPlotOptions {
 /// Speeds of the rotor file's sweep [rev/min].
 std::vector<double> sweep_speeds_rpm(const RotorModel& rotor);
 
+/// The blade's modes at every speed of options.speeds_rpm [rev/min], each branch followed from speed to speed by the
+/// best mass-weighted MAC and the branches listed in ascending frequency at the speed nearest to nominal. Throws
+/// InputError for no speeds or fewer than one mode, NumericalError when a speed gives fewer modes than asked.
 FanPlot compute_fanplot(const RotorModel& rotor, const FanPlotOptions& options);
 
+/// Writes fanplot_json(fp) to `file`; InputError naming the file when it cannot be written.
 void write_fanplot_json(const FanPlot& fp, const std::filesystem::path& file);
 /// The fanplot.json document as text (the library and Python calls).
 std::string fanplot_json(const FanPlot& fp, int indent = 2);
+/// One row per speed: speed_rpm, then per branch its frequency [Hz], per-rev frequency and damping ratio [-], motion
+/// and energy shares; InputError naming the file when it cannot be written.
 void write_fanplot_csv(const FanPlot& fp, const std::filesystem::path& file);
 /// Frequency against speed: title and subtitle stating the analysis (rotor, in vacuo, Coriolis or
 /// not, steady model, elements), per-rev lines kP from 1P until one leaves through the top before the

@@ -13,6 +13,7 @@ struct HoverSpec {
 };
 
 enum class TrimType { None, WindTunnel, Moments, Propulsive };
+/// The name used in files and messages: "none", "wind_tunnel", "moments", "propulsive".
 const char* to_string(TrimType t);
 
 struct TrimSpec {

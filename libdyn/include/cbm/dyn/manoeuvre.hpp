@@ -85,8 +85,12 @@ struct ManoeuvreInstant {
   double pitch_rate_deg_s = 0.0, pitch_accel_deg_s2 = 0.0, load_factor = 1.0;
   double theta0_deg = 0.0, theta1c_deg = 0.0, theta1s_deg = 0.0;
 };
+/// The instant at t [s] of a validated spec: pitch_accel is the slope of the pitch-rate history (0 outside the
+/// given times), load factor 1 and the trim's controls where the spec gives no history, values held before 0.
 ManoeuvreInstant manoeuvre_at(const ManoeuvreSpec& spec, double t, const FlightResult& trim);
 
+/// The manoeuvre.json document as text (rotor, units, trim, lead-in, inputs, hub loads, section loads, airloads and
+/// tip response against t_s), and written to `file` (InputError naming it when it cannot be written).
 std::string manoeuvre_json(const ManoeuvreResult& m, int indent = 1);
 void write_manoeuvre_json(const ManoeuvreResult& m, const std::filesystem::path& file);
 /// Pictures: hub loads, tip response, section loads and airloads against time, with the inputs.

@@ -11,6 +11,7 @@
 namespace cbm::dyn {
 
 enum class ModeKind { Flap, Lag, Torsion, Axial, Coupled };
+/// The name used in files and messages: "flap", "lag", "torsion", "axial", "coupled".
 const char* to_string(ModeKind k);
 
 /// Which model of the rotating blade the eigen solution uses.
@@ -73,6 +74,7 @@ struct ModeCapacity {
   int available = 0;  // eigenpairs the solvers can return (degrees of freedom less a margin)
   int resolved = 0;   // modes resolved to 1 % even when all are of one bending family (elements / 2)
 };
+/// The capacity of sys: available = dofs - 3 (at least 0), resolved = elements / 2 (at most available).
 ModeCapacity mode_capacity(const BeamSystem& sys);
 /// Beam elements that resolve `modes` modes (the inverse of ModeCapacity::resolved).
 int elements_for_modes(int modes);

@@ -91,6 +91,7 @@ struct RootLoads {
   Vector3d force = Vector3d::Zero();   // [N]; -force is the pull of the blade on the hub
   Vector3d moment = Vector3d::Zero();  // [N m]
 };
+/// The root loads of `steady` on sys; InputError when the state does not belong to this blade model.
 RootLoads root_loads(const BeamSystem& sys, const SteadyState& steady);
 
 /// Steady stress resultants at one stiffness point (two per element, the points where the reduced
@@ -113,6 +114,8 @@ struct InertiaMatrices {
   SparseMatrix M;
   SparseMatrix G1;
 };
+/// M and G1 (sys.dofs x sys.dofs; the Coriolis matrix is Omega G1) with the sections, tip body and lumped
+/// inertias turned by the rotations of the state q.
 InertiaMatrices inertia_at(const BeamSystem& sys, const Eigen::VectorXd& q);
 
 /// Section displacement (u [m], psi [rad]) of node i in the state q (zero for DOFs fixed to the hub).

@@ -37,6 +37,7 @@ struct Dimension {
 struct Design {
   std::vector<Dimension> dims;
   Eigen::MatrixXd values;  // samples x dims, drawn values [property units]
+  /// Number of samples (rows of values).
   int samples() const { return static_cast<int>(values.rows()); }
 };
 

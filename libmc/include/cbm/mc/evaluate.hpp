@@ -31,6 +31,9 @@ class Evaluator {
  public:
   Evaluator(const Study& study, const Baseline& baseline, const Design& design,
             const std::vector<std::unique_ptr<Stage>>& stages);
+  /// Sample `id` (its row of the design): its sections (each blade's with per-blade draws), the baseline rotor with
+  /// them and the drawn blade properties, then every stage in chain order. A cbm::NumericalError gives a failed
+  /// result (ok false, the message in `error`, no outputs); other exceptions propagate.
   SampleResult run(int id);
   /// The sample's section properties only (tests, benchmarks), of blade `blade` (0-based; per-blade
   /// draws).

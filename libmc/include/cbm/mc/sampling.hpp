@@ -13,7 +13,9 @@ namespace cbm::mc {
 /// xoshiro256** (Blackman & Vigna, 2018), state seeded by SplitMix64 from one 64-bit seed.
 class Rng {
  public:
+  /// The generator whose four state words are the first four SplitMix64 outputs from `seed`.
   explicit Rng(std::uint64_t seed);
+  /// The next 64-bit output, advancing the state.
   std::uint64_t next();
   /// Uniform in the open interval (0, 1): (k + 1/2) 2^-53 for a 53-bit k, never 0 or 1.
   double uniform();

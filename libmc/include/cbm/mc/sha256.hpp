@@ -6,6 +6,7 @@
 
 namespace cbm::mc {
 
+/// The SHA-256 digest of `data` as 64 lowercase hex digits.
 std::string sha256_hex(std::string_view data);
 
 }  // namespace cbm::mc

@@ -25,7 +25,9 @@ struct SampleModel {
 
 class Stage {
  public:
+  /// Stages are owned and destroyed through std::unique_ptr<Stage>.
   virtual ~Stage() = default;
+  /// Which stage this is.
   virtual StageKind kind() const = 0;
   /// Appends this stage's outputs. Throws cbm::NumericalError when the sample cannot be computed
   /// (it is then recorded as failed, with the message).

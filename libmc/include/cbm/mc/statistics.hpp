@@ -23,12 +23,15 @@ struct Summary {
   int failed = 0;
   std::vector<int> failed_ids;
   std::vector<OutputStats> outputs;  // names in order of first appearance (id order)
+  /// The statistics of the output `name`; null when no successful sample has it.
   const OutputStats* find(const std::string& name) const;
 };
 
 /// Percentile q in [0, 1] of sorted values, linear between order statistics ((n - 1) q, as numpy's default).
 double percentile(const std::vector<double>& sorted, double q);
 
+/// The statistics of the rows, in their order: failed rows counted (with their ids), the successful ones' outputs
+/// collected per name in order of first appearance, then mean, sd, cov and the 5, 50 and 95 % percentiles.
 Summary summarise(const std::vector<StoredSample>& rows);
 
 /// {"samples": n, "outputs": {"<name>": {"mean", "sd", "cov", "p05", "p50", "p95"}}} (FORMATS.md

@@ -49,6 +49,8 @@ class SampleStore {
 
  private:
   struct Impl;
+  /// Sets up a new file in one transaction (WAL journal): the meta and samples tables and the meta rows
+  /// (format, format_version, study_hash, study, cbm_version). cbm::InputError naming the file on failure.
   static void create(Impl& s, const std::string& hash, const std::string& study_json);
   std::unique_ptr<Impl> impl_;
 };

@@ -55,6 +55,8 @@ enum class Property {
   PitchOffset  // blade properties (pitch offset [deg])
 };
 
+/// The names used in study files and messages (FORMATS.md section 8): "lhs", "random"; "sections", "fanplot",
+/// "hover", "flight"; "normal", "uniform".
 const char* to_string(Sampling s);
 const char* to_string(StageKind s);
 const char* to_string(Distribution d);
@@ -92,6 +94,7 @@ struct Study {
 Study read_study(const std::filesystem::path& file);
 Study parse_study(const std::string& yaml_text, const std::string& source, const std::filesystem::path& base_dir);
 
+/// True when the study's stages include k.
 bool has_stage(const Study& s, StageKind k);
 
 }  // namespace cbm::mc

@@ -14,6 +14,7 @@ struct PositionedAxis {
   std::vector<double> position;  // strictly increasing [-]
   std::vector<Vector3d> points;  // one per position [m]
 
+  /// True when the axis has no points (not given).
   bool empty() const { return points.empty(); }
   /// The axis point at position p (held at the end points outside their range) [m].
   Vector3d at(double p) const;

@@ -32,6 +32,8 @@ struct BladeEta {
   std::vector<Vector3d> axis;
   std::vector<std::string> warnings;  // an unusable axis (the span is then given in r/R only)
 };
+/// The mapping of the blade's stations: eta of the first forced to 0 and of the last to 1 (InputError(source,
+/// "internal_structure_2d_fem.sections") for fewer than two stations).
 BladeEta blade_eta(const rotor::BladeProperties& blade);
 
 /// BeamDyn blade file of the stations at blade_eta, the span in its title (rotor::BladeSpan).
@@ -46,6 +48,7 @@ BladeEta write_blade_dymore(const rotor::BladeProperties& blade, const std::file
 struct SpanwisePlots {
   std::string mass, centres, stiffness;
 };
+/// The three plots of the blade's stations (the centres in [mm]; the stiffness: EA, GA2, GA3, GJ, EI flap, EI lag).
 SpanwisePlots spanwise_plots(const rotor::BladeProperties& blade);
 /// Writes DIR/spanwise_mass.svg, spanwise_centres.svg, spanwise_stiffness.svg.
 void write_spanwise_plots(const rotor::BladeProperties& blade, const std::filesystem::path& dir);
@@ -58,6 +61,8 @@ struct BladeOutputs {
   BladeEta eta;                              // their mapping (empty for one station)
   std::vector<std::string> warnings;         // one section: no beam files; unusable axis
 };
+/// Writes them for an analysed blade (one section: no beam files, and a warning saying so); InputError naming the
+/// directory or file that cannot be written.
 BladeOutputs write_blade_outputs(const AnalysedBlade& blade, const std::filesystem::path& dir);
 
 }  // namespace cbm::rotor

@@ -48,6 +48,8 @@ struct StrengthMinimum {
   double psi_deg = 0.0;  // azimuth [deg] (NaN for load cases without one)
   int element = -1;
 };
+/// One entry per summary criterion (from blade_strength_json's minima over stations and load cases), sorted by
+/// ratio, smallest first; a criterion nothing evaluates keeps ratio +inf and no location.
 std::vector<StrengthMinimum> strength_minima(const BladeStrength& strength);
 
 /// "minimum strength ratio 2.95 (tsai_wu) at r/R 0.400 'sec_040', psi 135 deg, layer 'box_0'

@@ -39,16 +39,16 @@ void check_hover_spec(const dyn::HoverSpec& spec, const std::string& source);
 inline constexpr int kMaxHarmonics = 60;  // the blade response's harmonics; beyond: memory, not accuracy
 void check_aeroelastic_options(const dyn::AeroelasticOptions& options, const dyn::RotorModel& rotor, const std::string& source);
 
-/// Modes that cannot be right: a non-finite frequency, or a zero one where the blade has no rigid
-/// motion (clamped root, or a rotating articulated blade). NumericalError naming `source`, with the
-/// blade's stiffness scale (a stiffness scaled wrongly, e.g. x1e42, leaves the eigenproblem without
-/// precision and every mode at 0 Hz).
 /// The blade's elastic frequency scale against its rotor speed: the axial quarter-wave frequency
 /// sqrt(EA / m) / (4 L) of every station over the nominal speed. Above 1e4/rev a warning (stiffness
 /// or mass in other units than the rest?), above 1e7/rev an InputError: the centrifugal terms
 /// (Omega^2) then sit below the rounding of the elastic ones and every rotating answer is noise.
 void check_blade_scales(const dyn::RotorModel& rotor, const std::string& source, std::vector<std::string>& warnings);
 
+/// Modes that cannot be right, solved at `rpm` [rev/min]: a non-finite frequency, or one <= 0 unless the blade is
+/// articulated and not rotating (no rigid motion otherwise: clamped root, or a rotating articulated blade), is a
+/// NumericalError naming `source`, the mode, the largest stiffness and the smallest mass (a stiffness scaled
+/// wrongly, e.g. x1e42, leaves the eigenproblem without precision and every mode at 0 Hz).
 void check_modes_result(const dyn::Modes& modes, const dyn::RotorModel& rotor, double rpm, const std::string& source);
 
 }  // namespace cbm::rotor

@@ -89,6 +89,8 @@ struct PlacedBlade {
   std::vector<Station> stations;
   std::vector<Vector3d> axis;
 };
+/// The placement (above) of `blade`'s sections after the `inboard` stations, for a blade from hub_radius [m] to
+/// radius [m]: r becomes 0 at the root and 1 at the tip. InputError(source, key, ...) as described above.
 PlacedBlade place_sonata_stations(const SonataBlade& blade, const std::vector<Station>& inboard, double hub_radius, double radius,
                                   const std::string& source);
 
