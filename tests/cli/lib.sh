@@ -38,6 +38,16 @@ says_re() {
   if grep -q -- "$2" "$tmp/e"; then pass=$((pass + 1)); else echo "FAILED: $1: matches '$2'; got: $(cat "$tmp/e")"; fail=$((fail + 1)); fi
 }
 
+# expect_file_error NAME FILE PATTERN COMMAND...: COMMAND fails in one line (warnings aside) naming FILE
+# and saying PATTERN.
+expect_file_error() {
+  local name=$1 file=$2 pattern=$3
+  shift 3
+  run_failing "$name" warnings_ok "$@"
+  says "$name" "$file"
+  says "$name" "$pattern"
+}
+
 finish() {  # finish NAME
   echo "$1: $pass passed, $fail failed"
   test $fail -eq 0

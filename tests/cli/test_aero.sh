@@ -5,13 +5,6 @@
 cbm=$1
 src=$2
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
-expect_error() {  # expect_error NAME FILE PATTERN COMMAND...: names the file, says PATTERN (warnings aside)
-  local name=$1 file=$2 pattern=$3
-  shift 3
-  run_failing "$name" warnings_ok "$@"
-  says "$name" "$file"
-  says "$name" "$pattern"
-}
 
 # Hover: a collective sweep from the command line.
 "$cbm" hover "$src/examples/rotors/caradonna_tung_hover.yaml" --collective 4:8:2 -o "$tmp/h" > "$tmp/stdout" 2> "$tmp/stderr"
@@ -49,7 +42,7 @@ check "--help exits 0" test $? -eq 0
 # Bad input: one line naming the file and the item, non-zero exit.
 sed 's/{model: linear}/{model: vortex_lattice}/' "$src/examples/rotors/model_rotor_wind_tunnel.yaml" > "$tmp/inflow.yaml"
 cp "$src/examples/rotors/naca0012.c81" "$tmp/"
-expect_error "unknown inflow model" "$tmp/inflow.yaml" "inflow.model: unknown inflow model 'vortex_lattice'" "$cbm" flight "$tmp/inflow.yaml" -o "$tmp/x"
+expect_file_error "unknown inflow model" "$tmp/inflow.yaml" "inflow.model: unknown inflow model 'vortex_lattice'" "$cbm" flight "$tmp/inflow.yaml" -o "$tmp/x"
 # A C81 table whose cd Mach line lost a column: the table is read when the rotor file is.
 /usr/bin/python3 - "$tmp/naca0012.c81" "$tmp/bad.c81" <<'PY'
 import sys
@@ -60,9 +53,9 @@ lines[i] = lines[i][:7 + 7 * 8]       # drop its 9th value
 open(sys.argv[2], 'w').write('\n'.join(lines))
 PY
 sed 's/table: naca0012.c81/table: bad.c81/' "$src/examples/rotors/model_rotor_wind_tunnel.yaml" > "$tmp/table.yaml"
-expect_error "table missing a Mach column" "bad.c81" "line" "$cbm" flight "$tmp/table.yaml" -o "$tmp/x"
+expect_file_error "table missing a Mach column" "bad.c81" "line" "$cbm" flight "$tmp/table.yaml" -o "$tmp/x"
 # A thrust a stalled blade cannot give: the trim does not converge; flight.json says so.
-expect_error "trim does not converge" "model_rotor_wind_tunnel.yaml" "did not converge" "$cbm" flight "$src/examples/rotors/model_rotor_wind_tunnel.yaml" --ct 0.03 -o "$tmp/nc"
+expect_file_error "trim does not converge" "model_rotor_wind_tunnel.yaml" "did not converge" "$cbm" flight "$src/examples/rotors/model_rotor_wind_tunnel.yaml" --ct 0.03 -o "$tmp/nc"
 check "unconverged flight.json says converged: false" test "$(json "$tmp/nc/flight.json" "int(not d['converged'])")" -eq 1
 
 finish cli.aero

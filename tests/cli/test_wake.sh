@@ -5,13 +5,6 @@
 cbm=$1
 src=$2
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
-expect_error() {  # expect_error NAME FILE PATTERN COMMAND...: names the file, says PATTERN (warnings aside)
-  local name=$1 file=$2 pattern=$3
-  shift 3
-  run_failing "$name" warnings_ok "$@"
-  says "$name" "$file"
-  says "$name" "$pattern"
-}
 
 # Hover with the defaults (free, 4 turns, 10 deg, core 0.1 chords).
 sed 's/^inflow: .*/inflow: {model: vortex_wake}/' "$src/examples/rotors/caradonna_tung_hover.yaml" > "$tmp/ct.yaml"
@@ -42,7 +35,7 @@ check "wake.json: prescribed, 2 turns, 15 deg" \
 # Bad wake keys: one line naming the file and the key.
 bad() {  # bad NAME INFLOW PATTERN
   sed "s/^inflow: .*/inflow: $2/" "$src/examples/rotors/caradonna_tung_hover.yaml" > "$tmp/bad.yaml"
-  expect_error "$1" "$tmp/bad.yaml" "$3" "$cbm" hover "$tmp/bad.yaml" --collective 8 -o "$tmp/x"
+  expect_file_error "$1" "$tmp/bad.yaml" "$3" "$cbm" hover "$tmp/bad.yaml" --collective 8 -o "$tmp/x"
 }
 bad "zero turns" "{model: vortex_wake, turns: 0}" "inflow.turns"
 bad "fractional turns" "{model: vortex_wake, turns: 2.5}" "inflow.turns"
