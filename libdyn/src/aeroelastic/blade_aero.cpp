@@ -160,14 +160,7 @@ InstantResult evaluate(const BladeAero& b, const InstantState& s, bool jacobian)
   // A manoeuvre's hub motion: the inertial loads -M0 (a0 + A x) of its acceleration field on the
   // undeformed blade (the Coriolis loads of the hub rates on the elastic velocities, and the field's
   // change with the deflection, are second order for body rates << Omega).
-  if (s.motion) {
-    const FrameMotion fm = frame_motion(W, s.motion, s.psi);
-    const Matrix3d A = motion_field_matrix(W, fm);
-    Eigen::Matrix<double, 9, 1> a9;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) a9(3 * i + j) = A(i, j);
-    r.Q.noalias() -= m.gravity_modal * fm.a + m.field_modal * a9;
-  }
+  if (s.motion) r.Q += motion_modal_force(m, s.motion, s.psi);
   r.F = Eigen::VectorXd::Zero(nx);
   if (jacobian) {
     r.Q_eta = Eigen::MatrixXd::Zero(n, n);

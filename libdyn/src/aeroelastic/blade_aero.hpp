@@ -140,6 +140,17 @@ inline Vector3d base_velocity(const HubMotion& h, const Vector3d& X, double psi,
   return hub_to_rotating(h.v, psi) + hub_to_rotating(h.w, psi).cross(X) + hub_to_rotating(h.theta, psi).cross(free);
 }
 
+/// The modal force of a hub motion's acceleration field on the undeformed blade, -M0 (a0 + A x)
+/// projected on the modes (ModalModel::gravity_modal, field_modal), at azimuth psi [N m per unit eta].
+inline Eigen::VectorXd motion_modal_force(const ModalModel& m, const std::optional<HubMotion>& motion, double psi) {
+  const FrameMotion fm = frame_motion(m.omega, motion, psi);
+  const Matrix3d A = motion_field_matrix(m.omega, fm);
+  Eigen::Matrix<double, 9, 1> a9;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) a9(3 * i + j) = A(i, j);
+  return -(m.gravity_modal * fm.a + m.field_modal * a9);
+}
+
 struct InstantState {
   double psi = 0.0;      // blade azimuth [rad]
   Eigen::VectorXd eta;   // modal coordinates

@@ -605,9 +605,9 @@ Eigen::MatrixXd PeriodicProblem::jacobian(const PeriodicSolution& s, const Evalu
       }
     }
   }
+  // Trim rows: the trim residual is a function of the means (and the controls).
+  const Eigen::MatrixXd dt = nu > 0 ? trim_sensitivity(s, ev) : Eigen::MatrixXd();
   if (nu > 0) {
-    // Trim rows: the trim residual is a function of the means (and the controls).
-    const Eigen::MatrixXd dt = trim_sensitivity(s, ev);
     J.block(ctl, 0, nu, ns_) = dt * ME;
     if (nxs) J.block(ctl, ns_, nu, nxs) = dt * MX;
     // Controls: differences of the whole residual.
@@ -623,7 +623,7 @@ Eigen::MatrixXd PeriodicProblem::jacobian(const PeriodicSolution& s, const Evalu
       J.col(ctl + k) = (residual(sp) - R) / hstep;
     }
   }
-  if (air_) airframe_jacobian(s, ev, J);
+  if (air_) airframe_jacobian(s, ev, dt, J);
   return J;
 }
 
@@ -666,12 +666,7 @@ PeriodicProblem::MotionDerivatives PeriodicProblem::motion_derivatives(const Per
   const HubMotion h0 = *st.motion;
   const Eigen::VectorXd e2 = modal(s, b) * basis_.S2().row(j).transpose();
   auto modal_inertia = [&](const HubMotion& hm) -> Eigen::VectorXd {
-    const FrameMotion fm = frame_motion(m.omega, std::optional<HubMotion>(hm), st.psi);
-    const Matrix3d A = motion_field_matrix(m.omega, fm);
-    Eigen::Matrix<double, 9, 1> a9;
-    for (int p = 0; p < 3; ++p)
-      for (int q = 0; q < 3; ++q) a9(3 * p + q) = A(p, q);
-    return -(m.gravity_modal * fm.a + m.field_modal * a9);
+    return motion_modal_force(m, std::optional<HubMotion>(hm), st.psi);
   };
   auto root = [&](const HubMotion& hm) -> Vector6d {
     InstantState sp = st;
@@ -735,7 +730,8 @@ void PeriodicProblem::airframe_rows(const PeriodicSolution& s, const Evaluation&
   }
 }
 
-void PeriodicProblem::airframe_columns(const PeriodicSolution& s, const Evaluation& ev, Eigen::MatrixXd& J) const {
+void PeriodicProblem::airframe_columns(const PeriodicSolution& s, const Evaluation& ev, const Eigen::MatrixXd& dt,
+                                       Eigen::MatrixXd& J) const {
   const AirframeCoupling& a = *air_;
   const int nq = static_cast<int>(a.omega.size()), NQ = qbasis_.size(), NH = basis_.size(), NX = xbasis_.size();
   const int nt = basis_.samples(), aq = ns_ + nx_ * NX;
@@ -801,12 +797,13 @@ void PeriodicProblem::airframe_columns(const PeriodicSolution& s, const Evaluati
       }
     }
   }
-  if (nu > 0) J.block(aq + na_, aq, nu, na_) = trim_sensitivity(s, ev) * Mq;
+  if (nu > 0) J.block(aq + na_, aq, nu, na_) = dt * Mq;
 }
 
-void PeriodicProblem::airframe_jacobian(const PeriodicSolution& s, const Evaluation& ev, Eigen::MatrixXd& J) const {
+void PeriodicProblem::airframe_jacobian(const PeriodicSolution& s, const Evaluation& ev, const Eigen::MatrixXd& dt,
+                                        Eigen::MatrixXd& J) const {
   airframe_rows(s, ev, J);
-  airframe_columns(s, ev, J);
+  airframe_columns(s, ev, dt, J);
   // The airframe's own modal equations, and the means' rows.
   const AirframeCoupling& a = *air_;
   const int nq = static_cast<int>(a.omega.size()), NQ = qbasis_.size(), aq = ns_ + nx_ * xbasis_.size();

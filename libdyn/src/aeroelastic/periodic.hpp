@@ -170,9 +170,10 @@ class PeriodicProblem {
   Eigen::MatrixXd jacobian(const PeriodicSolution& s, const Evaluation& ev, const Eigen::VectorXd& R) const;
   /// Coupled problems: the airframe's rows in the blade and inflow unknowns (airframe_rows), the
   /// columns of its unknowns (airframe_columns) and its own modal equations.
-  void airframe_jacobian(const PeriodicSolution& s, const Evaluation& ev, Eigen::MatrixXd& J) const;
+  /// dt: d(trim residual) / d(rotor means) (trim_sensitivity; empty without trim).
+  void airframe_jacobian(const PeriodicSolution& s, const Evaluation& ev, const Eigen::MatrixXd& dt, Eigen::MatrixXd& J) const;
   void airframe_rows(const PeriodicSolution& s, const Evaluation& ev, Eigen::MatrixXd& J) const;
-  void airframe_columns(const PeriodicSolution& s, const Evaluation& ev, Eigen::MatrixXd& J) const;
+  void airframe_columns(const PeriodicSolution& s, const Evaluation& ev, const Eigen::MatrixXd& dt, Eigen::MatrixXd& J) const;
   /// d(trim residual) / d(rotor means) at ev (controls x means).
   Eigen::MatrixXd trim_sensitivity(const PeriodicSolution& s, const Evaluation& ev) const;
   /// The inertial parts' derivatives in the hub's motion at grid point j of blade b: the modal force

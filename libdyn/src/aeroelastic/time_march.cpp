@@ -81,10 +81,6 @@ RotorMarch::RotorMarch(const PeriodicProblem& pb, const Controls& c, double ct_g
   initial_accelerations();
 }
 
-HubMotion RotorMarch::airframe_motion(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq) const {
-  return pb_.hub_motion_of(q, dq, ddq);
-}
-
 Vector6d RotorMarch::hub_loads_of(double psi, const std::vector<Eigen::VectorXd>& e, const std::vector<Eigen::VectorXd>& de,
                                   const std::vector<Eigen::VectorXd>& dd, const Eigen::VectorXd& x, const Controls& c,
                                   const HubMotion* motion) const {
@@ -107,12 +103,12 @@ void RotorMarch::release_airframe(const Vector6d& mean_hub_load) {
     // The rotor's rigid inertia in the airframe's coordinates: minus the generalised hub load of a
     // unit acceleration q''_i = 1 of each mode (the blades' states held), over Omega^2.
     rotor_mass_.resize(nq, nq);
-    const HubMotion still = airframe_motion(q_, dq_, ddq_);
+    const HubMotion still = pb_.hub_motion_of(q_, dq_, ddq_);
     const Vector6d F0 = hub_loads_of(psi_, eta_, deta_, dd_, x_, c_, &still);
     for (Eigen::Index i = 0; i < nq; ++i) {
       Eigen::VectorXd ddq = ddq_;
       ddq(i) += 1.0;
-      const HubMotion m = airframe_motion(q_, dq_, ddq);
+      const HubMotion m = pb_.hub_motion_of(q_, dq_, ddq);
       rotor_mass_.col(i) = -af.hub.transpose() * (hub_loads_of(psi_, eta_, deta_, dd_, x_, c_, &m) - F0) / (W * W);
     }
     const Eigen::VectorXd C = 2.0 * af.zeta.cwiseProduct(af.omega), K = af.omega.cwiseAbs2();
@@ -207,7 +203,7 @@ void RotorMarch::step(const Controls& c1, const HubMotion* motion1) {
   HubMotion air_motion;
   if (pb_.coupled()) {
     if (air) newmark_air();
-    air_motion = air ? airframe_motion(q1, dq1, aq) : airframe_motion(q_, dq_, ddq_);
+    air_motion = air ? pb_.hub_motion_of(q1, dq1, aq) : pb_.hub_motion_of(q_, dq_, ddq_);
     motion1 = &air_motion;
   }
   Vector6d hub1 = Vector6d::Zero();
@@ -280,7 +276,7 @@ void RotorMarch::step(const Controls& c1, const HubMotion* motion1) {
                               (af.hub.col(i).head<3>().norm() / b_.env.radius + af.hub.col(i).tail<3>().norm()));
         aq = an;
         newmark_air();
-        air_motion = airframe_motion(q1, dq1, aq);
+        air_motion = pb_.hub_motion_of(q1, dq1, aq);
         done = done && d < kSweepTolerance;
         if (!done && sweep + 1 == o_.max_sweeps) hub1 = hub_loads_of(psi1, e1, de1, a, x1, c1, motion1);
       }

@@ -76,7 +76,6 @@ class RotorMarch {
   InstantState state_at(int blade, double psi, const Eigen::VectorXd& e, const Eigen::VectorXd& de, const Eigen::VectorXd& xs,
                         const Controls& c, const HubMotion* motion) const;
   void initial_accelerations();
-  HubMotion airframe_motion(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq) const;
   Vector6d hub_loads_of(double psi, const std::vector<Eigen::VectorXd>& e, const std::vector<Eigen::VectorXd>& de,
                         const std::vector<Eigen::VectorXd>& dd, const Eigen::VectorXd& x, const Controls& c,
                         const HubMotion* motion) const;
