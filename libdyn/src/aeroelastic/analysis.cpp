@@ -292,14 +292,16 @@ struct Solved {
 
 /// Every solved blade linearised at the collective theta0 [rad] (each with its pitch offset), about
 /// the dead loads `dead` (per blade; none if empty) from the steady states of `start` (may be null).
+/// One set of dead loads or one start for several blades (an identical-blade solution) serves each.
 Linearisation linearise_all(const AeroSetup& su, const AeroelasticOptions& opt, double theta0,
                             const std::vector<Eigen::VectorXd>& dead, const Linearisation* start, double V, double shaft) {
   Linearisation out;
   const Eigen::VectorXd none;
   for (int k = 0; k < su.solved_blades(); ++k) {
     const auto kk = static_cast<std::size_t>(k);
-    const SteadyState* st = start && kk < start->size() ? &(*start)[kk]->modal.steady : nullptr;
-    out.push_back(linearise(su, opt, theta0, kk < dead.size() ? dead[kk] : none, st, V, shaft, k));
+    const std::size_t ks = start && start->size() == 1 ? 0 : kk, kd = dead.size() == 1 ? 0 : kk;
+    const SteadyState* st = start && ks < start->size() ? &(*start)[ks]->modal.steady : nullptr;
+    out.push_back(linearise(su, opt, theta0, kd < dead.size() ? dead[kd] : none, st, V, shaft, k));
   }
   return out;
 }
@@ -319,6 +321,32 @@ PeriodicSolution reproject(const Linearisation& from, const Linearisation& to, c
     Eigen::MatrixXd& E = k == 0 ? s.E : s.E_rest[k - 1];
     E = reproject(from[k]->modal, to[k]->modal, E, blade_controls(s.c, pb_to.blade(static_cast<int>(k))));
   }
+  return s;
+}
+
+/// The identical-blade solution `nominal` (blade 0 standing for every blade) as the start of the
+/// dissimilar blades' problem `pb` on the linearisations `to`: blade b at blade 0's azimuth psi is
+/// blade 0 at psi + 2 pi b / N, on its own modes; the inflow's and the airframe's harmonics (multiples
+/// of N there) sampled onto all of them.
+PeriodicSolution replicate(const Solved& nominal, const Linearisation& to, const PeriodicProblem& pb) {
+  const PeriodicProblem& p0 = *nominal.problem;
+  const PeriodicSolution& s0 = nominal.sol;
+  PeriodicSolution s = pb.initial(s0.c, 0.0);
+  const FourierBasis& f = pb.basis();
+  const int nt = f.samples(), N = pb.blades();
+  // Coefficients in `to_basis` of the series with coefficients C in `from`, read at psi + phi [rad].
+  auto resample = [nt, &f](const Eigen::MatrixXd& C, const FourierBasis& from, const FourierBasis& to_basis, double phi) {
+    Eigen::MatrixXd B(nt, from.size());
+    for (int j = 0; j < nt; ++j) B.row(j) = from.basis_at(f.psi(j) + phi);
+    return Eigen::MatrixXd(C * B.transpose() * to_basis.P().transpose());
+  };
+  for (int b = 0; b < N; ++b) {
+    const auto bb = static_cast<std::size_t>(b);
+    const Eigen::MatrixXd E = reproject(nominal.lin[0]->modal, to[bb]->modal, s0.E, blade_controls(s0.c, pb.blade(b)));
+    (b == 0 ? s.E : s.E_rest[bb - 1]) = resample(E, p0.basis(), f, 2.0 * std::numbers::pi * b / N);
+  }
+  s.X = resample(s0.X, p0.inflow_basis(), pb.inflow_basis(), 0.0);
+  if (s.A.size() && s0.A.rows() == s.A.rows()) s.A = resample(s0.A, p0.airframe_basis(), pb.airframe_basis(), 0.0);
   return s;
 }
 
@@ -422,7 +450,9 @@ Solved solve_condition(const AeroSetup& su, const AeroelasticOptions& opt, const
   if (us && us->active() && start && fits(start->increments, out.problem->basis().samples() * su.solved_blades(), us->size()))
     out.problem->set_coefficient_increments(start->increments);
   PeriodicSolution s = out.problem->initial(c0, ct_guess);
-  if (warm && warm->sol.E.cols() == s.E.cols() && warm->sol.X.rows() == s.X.rows() && warm->sol.X.cols() == s.X.cols()) {
+  if (warm && warm->lin.size() == 1 && out.lin.size() > 1) {
+    s = replicate(*warm, out.lin, *out.problem);  // identical blades' solution for dissimilar ones
+  } else if (warm && warm->sol.E.cols() == s.E.cols() && warm->sol.X.rows() == s.X.rows() && warm->sol.X.cols() == s.X.cols()) {
     // The blade response from the neighbouring solution; the inflow afresh from momentum theory at
     // this condition's thrust estimate (near zero thrust the inflow equations are singular, and a
     // neighbour there is no start for a loaded rotor).
@@ -446,7 +476,11 @@ Solved solve_condition(const AeroSetup& su, const AeroelasticOptions& opt, const
     out.problem = std::move(pb);
     return s1;
   };
-  for (int k = 0; k < opt.relinearisations && s.converged; ++k) s = relinearise(s);
+  // From an identical-blade solution (solve_dissimilar, quasi-steady) this linearisation is the first
+  // update: the nominal blades made the first solution.
+  const bool from_nominal = warm && warm->lin.size() == 1 && out.lin.size() > 1;
+  const int updates = from_nominal ? std::max(0, opt.relinearisations - 1) : opt.relinearisations;
+  for (int k = 0; k < updates && s.converged; ++k) s = relinearise(s);
   if (su.wake && s.converged) {
     // The wake's outer iteration (wake_inflow.hpp), then once more about the mean loads with its field.
     s = su.wake->couple(*out.problem, s);
@@ -460,8 +494,8 @@ Solved solve_condition(const AeroSetup& su, const AeroelasticOptions& opt, const
     // with them (the increments carry over and settle in a few iterations).
     s = solve_unsteady(*us, *out.problem, s, points, opt, out.unsteady);
     int iterations = out.unsteady.iterations;
-    const int updates = opt.relinearisations > 0 ? opt.unsteady_relinearisations : 0;
-    for (int k = 0; k < updates && s.converged; ++k) {
+    const int unsteady_updates = opt.relinearisations > 0 ? opt.unsteady_relinearisations : 0;
+    for (int k = 0; k < unsteady_updates && s.converged; ++k) {
       s = relinearise(s);
       s = solve_unsteady(*us, *out.problem, s, points, opt, out.unsteady);
       iterations += out.unsteady.iterations;
@@ -470,6 +504,29 @@ Solved solve_condition(const AeroSetup& su, const AeroelasticOptions& opt, const
   }
   out.sol = s;
   return out;
+}
+
+/// Dissimilar blades from identical ones (quasi-steady sections). The sequence of linearisation
+/// updates is solve_condition's, with its first solution (the in-vacuo linearisation) solved for the
+/// rotor with every blade nominal: a quarter of the blade unknowns, and only the inflow harmonics
+/// that are multiples of N. The first update then linearises every blade about the mean loads of
+/// that solution and solves them all from it; identical differences give the identical-blade answer.
+/// With unsteady sections, or without linearisation updates, the blades are solved from scratch:
+/// starting the delta-airloads iteration from the nominal blades' increments needs the last update
+/// about each blade's own mean loads, which leaves the dissimilar harmonics (2/rev hub moments)
+/// depending on the start at 4e-4 of the torque.
+Solved solve_dissimilar(const AeroSetup& su, const AeroelasticOptions& opt, const TrimProblem& trim, const PeriodicOptions& po,
+                        Controls c0, double V, double ct_guess, UnsteadySections& us, int points) {
+  if (opt.relinearisations == 0 || us.active()) return solve_condition(su, opt, trim, po, c0, V, ct_guess, nullptr, &us, points);
+  AeroSetup nominal = su;
+  nominal.dissimilar.clear();
+  nominal.pitch_offsets.clear();
+  AeroelasticOptions first_only = opt;
+  first_only.relinearisations = 0;
+  Solved first = solve_condition(nominal, first_only, trim, po, c0, V, ct_guess, nullptr, &us, points);
+  if (!first.sol.converged) return solve_condition(su, opt, trim, po, c0, V, ct_guess, nullptr, &us, points);
+  first.mean_aero = mean_aero_loads(*first.problem, first.sol);  // the first update's point
+  return solve_condition(su, opt, trim, po, first.sol.c, V, ct_guess, &first, &us, points);
 }
 
 PeriodicOptions periodic_options(const AeroelasticOptions& opt, int blades, bool hover) {
@@ -675,7 +732,8 @@ FlightResult detail::analyse_flight_then(const RotorModel& rotor, const Aeroelas
   if (opt.method == PeriodicMethod::HarmonicBalance) {
     points = response_points(opt, PeriodicProblem::grid_points(po, N, su.inflow, !su.dissimilar.empty()), 1);
     if (start) us.set_warm_states(start->sections);
-    sv = solve_condition(su, opt, trim, po, c, V, ct_guess, nullptr, &us, points, start);
+    sv = !su.dissimilar.empty() && !start ? solve_dissimilar(su, opt, trim, po, c, V, ct_guess, us, points)
+                                          : solve_condition(su, opt, trim, po, c, V, ct_guess, nullptr, &us, points, start);
   } else {
     if (su.wake)
       throw InputError(rotor.name, "--method time_marching", "is not coupled to the vortex_wake inflow (use harmonic_balance)");
