@@ -10,12 +10,6 @@
 namespace cbm::dyn::detail {
 namespace {
 
-struct PointState {
-  Vector3d x, v, a;  // axis point, its velocity and acceleration relative to the rotating frame
-  Matrix3d R;        // section rotation
-  Vector3d w, dw;    // angular velocity and acceleration relative to the rotating frame
-};
-
 /// Inertial force per length [N/m] and moment about the axis point [N m/m] of a section with
 /// undeformed inertia `in` (rotating-frame components) in the state p, the rotating frame turning at
 /// O (Omega z, plus a manoeuvre's hub rates) with rate dO and its origin accelerating at a0:
@@ -87,35 +81,24 @@ DofMotion dof_motion(const ModalModel& m, const InstantState& st, const Eigen::V
   return {m.steady.q + m.Psi * dth + m.Phi * st.eta, W * (m.Psi * dth1 + m.Phi * st.deta), W * W * (m.Psi * dth2 + m.Phi * eta2)};
 }
 
-/// The inertial (d'Alembert) loads and the weight of every mass point and lumped body.
-std::vector<PointLoad> inertial_points(const BladeAero& b, const InstantState& st, const DofMotion& dm) {
+/// Every mass point and lumped body of the blade placed by the motion dm.
+std::vector<PlacedMass> placed_masses(const BladeAero& b, const DofMotion& dm) {
   const BeamSystem& sys = *b.sys;
   const Eigen::VectorXd &q = dm.q, &qd = dm.qd, &qdd = dm.qdd;
-  const FrameMotion fm = frame_motion(b.modal->omega, st.motion, st.psi);
-  std::vector<PointLoad> pts;
-  pts.reserve(sys.mass_points.size() + b.stations->size() + 1);
-  // The weight of each mass point: m g at the axis point and S x g about it (S = R S0, the turned
-  // first moment of the section).
-  const Vector3d g = gravity_rotating(b.gravity, st.c.shaft, st.psi);
-  auto add_weight = [&](const Inertia& in, const Matrix3d& R, Vector3d& f, Vector3d& mm) {
-    if (b.gravity == 0.0) return;
-    f += in.m * g;
-    mm += (R * in.S).cross(g);
-  };
+  std::vector<PlacedMass> out;
+  out.reserve(sys.mass_points.size() + sys.lumped.size() + 1);
   for (const QuadraturePoint& p : sys.mass_points) {
     const std::array<double, 3> N = p.N;
     const Vector6d u = element_interp(sys, p.element, N, q);
     const Vector6d v = element_interp(sys, p.element, N, qd);
     const Vector6d a = element_interp(sys, p.element, N, qdd);
     const RotationAndTangent rt = rotation_and_tangent(u.tail<3>());
-    PointState ps{p.X + u.head<3>(), v.head<3>(), a.head<3>(), rt.R, rt.T * v.tail<3>(), rt.T * a.tail<3>()};
-    Vector3d f, mm;
-    const Inertia in = section_inertia(p.section, p.frame);
-    inertial(in, ps, fm, f, mm);
-    add_weight(in, rt.R, f, mm);
     double s = 0.0;
     for (int k = 0; k < 3; ++k) s += N[static_cast<std::size_t>(k)] * sys.nodes[sys.elements[p.element].nodes[k]].s;
-    pts.push_back({s, ps.x, p.weight * f, p.weight * mm});
+    out.push_back({s,
+                   {p.X + u.head<3>(), v.head<3>(), a.head<3>(), rt.R, rt.T * v.tail<3>(), rt.T * a.tail<3>()},
+                   section_inertia(p.section, p.frame),
+                   p.weight});
   }
   std::vector<std::pair<int, PointInertia>> bodies;
   if (sys.tip) bodies.emplace_back(static_cast<int>(sys.nodes.size()) - 1, *sys.tip);
@@ -126,27 +109,57 @@ std::vector<PointLoad> inertial_points(const BladeAero& b, const InstantState& s
     for (int c = 0; c < 6; ++c)
       if (n.dof[c] >= 0) u(c) = q(n.dof[c]), v(c) = qd(n.dof[c]), a(c) = qdd(n.dof[c]);
     const RotationAndTangent rt = rotation_and_tangent(u.tail<3>());
-    PointState ps{n.position + u.head<3>(), v.head<3>(), a.head<3>(), rt.R, rt.T * v.tail<3>(), rt.T * a.tail<3>()};
-    Vector3d f, mm;
-    const Inertia in{body.m, body.S, body.J};
-    inertial(in, ps, fm, f, mm);
-    add_weight(in, rt.R, f, mm);
     // At the node itself: counted outboard of the cut at that node's element start (cuts sit at the
     // first node of each element); a lump at a hinge's outboard half is outboard of the hinge cut.
-    pts.push_back({n.s + kArcMargin * sys.length, ps.x, f, mm});
+    out.push_back({n.s + kArcMargin * sys.length,
+                   {n.position + u.head<3>(), v.head<3>(), a.head<3>(), rt.R, rt.T * v.tail<3>(), rt.T * a.tail<3>()},
+                   {body.m, body.S, body.J},
+                   1.0});
   }
+  return out;
+}
+
+/// The inertial (d'Alembert) load of a placed mass in the frame motion fm, with its weight in the
+/// rotating-frame gravity g (zero: none): m g at the axis point and S x g about it (S = R S0, the
+/// turned first moment of the section).
+PointLoad mass_load(const PlacedMass& pm, const FrameMotion& fm, const Vector3d& g) {
+  Vector3d f, mm;
+  inertial(pm.in, pm.state, fm, f, mm);
+  f += pm.in.m * g;
+  mm += (pm.state.R * pm.in.S).cross(g);
+  return {pm.s, pm.state.x, pm.weight * f, pm.weight * mm};
+}
+
+/// The inertial loads and the weight of every mass point and lumped body.
+std::vector<PointLoad> inertial_points(const BladeAero& b, const InstantState& st, const DofMotion& dm) {
+  const FrameMotion fm = frame_motion(b.modal->omega, st.motion, st.psi);
+  const Vector3d g = gravity_rotating(b.gravity, st.c.shaft, st.psi);
+  std::vector<PointLoad> pts;
+  for (const PlacedMass& pm : placed_masses(b, dm)) pts.push_back(mass_load(pm, fm, g));
   return pts;
 }
 
 }  // namespace
 
-Vector6d inertial_root_load(const BladeAero& b, const InstantState& st, const Eigen::VectorXd& eta2) {
+InertialRootLoad::InertialRootLoad(const BladeAero& b, const InstantState& st, const Eigen::VectorXd& eta2)
+    : masses_(placed_masses(b, dof_motion(*b.modal, st, eta2))),
+      g_(gravity_rotating(b.gravity, st.c.shaft, st.psi)),
+      omega_(b.modal->omega),
+      psi_(st.psi) {}
+
+Vector6d InertialRootLoad::operator()(const std::optional<HubMotion>& motion) const {
+  const FrameMotion fm = frame_motion(omega_, motion, psi_);
   Vector6d root = Vector6d::Zero();
-  for (const PointLoad& p : inertial_points(b, st, dof_motion(*b.modal, st, eta2))) {
+  for (const PlacedMass& pm : masses_) {
+    const PointLoad p = mass_load(pm, fm, g_);
     root.head<3>() += p.f;
     root.tail<3>() += p.x.cross(p.f) + p.m;
   }
   return root;
+}
+
+Vector6d inertial_root_load(const BladeAero& b, const InstantState& st, const Eigen::VectorXd& eta2) {
+  return InertialRootLoad(b, st, eta2)(st.motion);
 }
 
 std::vector<double> cut_positions(const BeamSystem& sys) {

@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "../inertia.hpp"
 #include "blade_aero.hpp"
 
 namespace cbm::dyn::detail {
@@ -31,6 +32,36 @@ std::vector<double> cut_positions(const BeamSystem& sys);
 /// functions.
 BladeLoads blade_loads(const BladeAero& b, const InstantState& s, const Eigen::VectorXd& eta2,
                        const std::vector<StationLoads>& aero, std::span<const double> at = {});
+
+/// A section's state in the rotating frame at an instant.
+struct PointState {
+  Vector3d x, v, a;  // axis point, its velocity and acceleration relative to the rotating frame
+  Matrix3d R;        // section rotation
+  Vector3d w, dw;    // angular velocity and acceleration relative to the rotating frame
+};
+
+/// A mass point (or lumped body) of the beam placed at an instant: its arc length for the cuts [m],
+/// state, undeformed inertia (rotating-frame components) and quadrature weight [m; 1 for a body].
+struct PlacedMass {
+  double s = 0.0;
+  PointState state;
+  Inertia in;
+  double weight = 1.0;
+};
+
+/// The inertial root load of one instant (inertial_root_load) for any hub motion: the mass points
+/// placed once, which is the costly part (rotations, interpolation), then only the d'Alembert loads
+/// of each frame motion (the Jacobian's differences in the hub's motion).
+class InertialRootLoad {
+ public:
+  InertialRootLoad(const BladeAero& b, const InstantState& st, const Eigen::VectorXd& eta2);
+  Vector6d operator()(const std::optional<HubMotion>& motion) const;
+
+ private:
+  std::vector<PlacedMass> masses_;
+  Vector3d g_;          // gravity, rotating frame [m/s^2]
+  double omega_, psi_;  // [rad/s], [rad]
+};
 
 /// The root load (what the blade exerts on the hub, rotating frame, about the hub centre) of the
 /// inertial loads and the weight alone: blade_loads(...).root less the aerodynamic part, which

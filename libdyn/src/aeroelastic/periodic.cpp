@@ -668,11 +668,8 @@ PeriodicProblem::MotionDerivatives PeriodicProblem::motion_derivatives(const Per
   auto modal_inertia = [&](const HubMotion& hm) -> Eigen::VectorXd {
     return motion_modal_force(m, std::optional<HubMotion>(hm), st.psi);
   };
-  auto root = [&](const HubMotion& hm) -> Vector6d {
-    InstantState sp = st;
-    sp.motion = hm;
-    return inertial_root_load(ba, sp, e2);
-  };
+  const InertialRootLoad inertial(ba, st, e2);  // the mass points placed once for the 10 motions
+  auto root = [&](const HubMotion& hm) -> Vector6d { return inertial(hm); };
   const Vector6d r0 = root(h0);
   const int n = m.size();
   MotionDerivatives d;
