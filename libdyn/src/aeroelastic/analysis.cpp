@@ -306,12 +306,14 @@ Linearisation linearise_all(const AeroSetup& su, const AeroelasticOptions& opt, 
   return out;
 }
 
+/// The periodic problem of the linearised blades, on the coupled airframe when there is one and
+/// `airframe` asks for it (false: the hub held, as an uncoupled flight).
 std::unique_ptr<PeriodicProblem> make_problem(const AeroSetup& su, const Linearisation& lin, const TrimProblem& trim,
-                                              const PeriodicOptions& po) {
+                                              const PeriodicOptions& po, bool airframe = true) {
   std::vector<BladeAero> aero;
   for (const auto& l : lin) aero.push_back(l->aero);
   auto pb = std::make_unique<PeriodicProblem>(std::move(aero), su.blades, trim, po);
-  if (su.airframe) pb->set_airframe(su.airframe->coupling);
+  if (su.airframe && airframe) pb->set_airframe(su.airframe->coupling);
   return pb;
 }
 
@@ -462,6 +464,15 @@ Solved solve_condition(const AeroSetup& su, const AeroelasticOptions& opt, const
     s = reproject(warm->lin, out.lin, *out.problem, w);
     s.c = c0;
     s.X = X;
+  }
+  if (su.airframe && !warm) {
+    // A coupled flight from scratch: Newton from the rotor at rest on a resting airframe needs twice
+    // the Jacobians of the uncoupled start (backtracking while the hub's motion grows); from the
+    // uncoupled solution the airframe's feedback is a small correction.
+    const auto held = make_problem(su, out.lin, trim, po, false);
+    held->set_coefficient_increments(out.problem->coefficient_increments());
+    const PeriodicSolution h = held->solve(held->initial(s.c, ct_guess));
+    if (h.converged) s.E = h.E, s.E_rest = h.E_rest, s.X = h.X, s.c = h.c;
   }
   s = out.problem->solve(s);
   auto relinearise = [&](PeriodicSolution from) {
