@@ -83,21 +83,36 @@ UnsteadySections::Periodic UnsteadySections::periodic(const PeriodicProblem& pb,
       const int n = substeps(i, vmax, dpsi);
       aero::UnsteadyState st = warm_.empty() ? a.initial(section_input(flow(0))) : warm_[b * ns + i];
       if (!warm_.empty()) st.input = section_input(flow(0));  // the start of this motion
-      int cycles = 0;
+      // March on, step k at azimuth k mod points; the state has settled when its coefficients repeat
+      // after a revolution: at psi = 0 after the first (the start's, when the motion has not moved), then
+      // at a check azimuth a quarter revolution in. The first revolution from the last motion's state
+      // forgets that state within a few semichords, so one and a quarter revolutions usually suffice
+      // where checks at psi = 0 (against the last motion's own coefficients there) need two. The
+      // coefficients kept are the last revolution's.
+      const int check = points / 4;  // 0 (psi = 0) on a grid too coarse for a quarter
+      const aero::UnsteadyCoefficients start = a.evaluate(st);
+      aero::UnsteadyState at_zero = st;
+      aero::UnsteadyCoefficients last_check{};
       bool settled = false;
-      while (!settled && cycles < kMaxCycles) {
-        const aero::UnsteadyCoefficients start = a.evaluate(st);
-        for (int j = 1; j <= points; ++j) {
-          const int jj = j % points;
-          out.coef[b * P + static_cast<std::size_t>(jj)][i] = advance(a, st, section_input(flow(jj)), dt, n);
+      int k = 0;
+      while (!settled && k < kMaxCycles * points) {
+        ++k;
+        const int jj = k % points;
+        out.coef[b * P + static_cast<std::size_t>(jj)][i] = advance(a, st, section_input(flow(jj)), dt, n);
+        if (jj == 0) at_zero = st;
+        const bool at_check = jj == check;
+        if (k != points && !at_check) continue;
+        const aero::UnsteadyCoefficients now = a.evaluate(st);
+        if (k == points) settled = difference(now, start) <= repeat;
+        if (at_check) {
+          settled = settled || (k > points && difference(now, last_check) <= repeat);
+          last_check = now;
         }
-        ++cycles;
-        settled = difference(a.evaluate(st), start) <= repeat;
       }
-      out.cycles = std::max(out.cycles, cycles);
+      out.cycles = std::max(out.cycles, (k + points - 1) / points);
       out.converged = out.converged && settled;
-      if (warm_.empty()) warm_.assign(states, st);
-      warm_[b * ns + i] = st;
+      if (warm_.empty()) warm_.assign(states, at_zero);
+      warm_[b * ns + i] = at_zero;
       for (int j = 0; j < points; ++j) {
         const aero::SectionFlow& f = flow(j);
         const AirfoilCoefficients q = aero::coefficients(foils, stations[i].r, f.alpha, f.mach);
