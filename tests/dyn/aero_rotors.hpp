@@ -49,6 +49,18 @@ inline double hub_difference(const FlightResult& a, const FlightResult& b) {
   return d;
 }
 
+/// Largest |a - b| of the three trimmed controls theta0, theta1c, theta1s [deg].
+inline double control_difference(const FlightResult& a, const FlightResult& b) {
+  return std::max(
+      {std::abs(a.theta0_deg - b.theta0_deg), std::abs(a.theta1c_deg - b.theta1c_deg), std::abs(a.theta1s_deg - b.theta1s_deg)});
+}
+
+/// Every blade listed in blade_differences with nominal values (all scales 1, no pitch offset): every
+/// blade solved, the blades still identical.
+inline void list_every_blade(AeroRotor& r) {
+  for (int k = 1; k <= r.blades; ++k) r.differences.push_back({k, 1.0, 1.0, 0.0, {}});
+}
+
 /// Rigid uniform blade, flap hinge on the shaft (e = 0) and no lag hinge, rigid controls: the
 /// classical flapping blade (VALIDATION.md D1). Lock number gamma = rho a c R^4 / I_beta with
 /// I_beta = m R^3 / 3; linear lift slope a, no drag, uniform prescribed inflow lambda_i.

@@ -33,6 +33,7 @@ using test::AeroRotor;
 using test::analyse_flight;
 using test::given_controls;
 using test::hub_difference;
+using test::list_every_blade;
 using Complex = std::complex<double>;
 
 /// One airframe mode with the hub shape `hub` (x, y, z, rx, ry, rz per unit coordinate), a pilot seat
@@ -215,7 +216,7 @@ TEST(AirframeCoupling, NominalDifferencesReproduceIdenticalBlades) {
   o.coupled = true;
   const FlightResult same = analyse_flight(r, f, o);
   ASSERT_TRUE(same.converged);
-  for (int k = 1; k <= r.blades; ++k) r.differences.push_back({k, 1.0, 1.0, 0.0, {}});
+  list_every_blade(r);
   const FlightResult all = analyse_flight(r, f, o);
   ASSERT_TRUE(all.converged);
   const double T = same.perf.thrust_N;

@@ -26,8 +26,10 @@ namespace {
 using namespace cbm::aero;
 using test::AeroRotor;
 using test::analyse_flight;
+using test::control_difference;
 using test::given_controls;
 using test::hub_difference;
+using test::list_every_blade;
 
 /// A wind-tunnel trim (thrust and zero 1/rev flapping) at mu, shaft angle [deg] and CT.
 FlightSpec wind_tunnel(double mu, double shaft_deg, double ct) {
@@ -46,12 +48,11 @@ TEST(Dissimilar, NominalDifferencesReproduceIdenticalBlades) {
   o.elements = 12;
   const FlightResult same = analyse_flight(r, f, o);
   ASSERT_TRUE(same.converged);
-  for (int k = 1; k <= r.blades; ++k) r.differences.push_back({k, 1.0, 1.0, 0.0, {}});
+  list_every_blade(r);
   const FlightResult all = analyse_flight(r, f, o);
   ASSERT_TRUE(all.converged);
   const double T = same.perf.thrust_N;
-  const double dc = std::max({std::abs(all.theta0_deg - same.theta0_deg), std::abs(all.theta1c_deg - same.theta1c_deg),
-                              std::abs(all.theta1s_deg - same.theta1s_deg)});
+  const double dc = control_difference(all, same);
   std::printf("nominal differences: controls %.1e deg, hub loads %.1e T apart; track split %.1e m\n", dc,
               hub_difference(all, same) / T,
               *std::max_element(all.tracking_tip_flap_m.begin(), all.tracking_tip_flap_m.end()) -
@@ -77,8 +78,7 @@ TEST(Dissimilar, NominalDifferencesReproduceIdenticalBladesWithDynamicStall) {
   r.differences.push_back({3, 1.0, 1.0, 0.0, {}});
   const FlightResult all = analyse_flight(r, f, o);
   ASSERT_TRUE(all.converged);
-  const double dc = std::max({std::abs(all.theta0_deg - same.theta0_deg), std::abs(all.theta1c_deg - same.theta1c_deg),
-                              std::abs(all.theta1s_deg - same.theta1s_deg)});
+  const double dc = control_difference(all, same);
   const double dv = std::abs(all.vibratory[2] - same.vibratory[2]) / same.vibratory[2];
   std::printf(
       "nominal differences, Leishman-Beddoes: controls %.1e deg, 4/rev Fz/T %.1e apart (%d, %d delta-airloads solutions)\n", dc,

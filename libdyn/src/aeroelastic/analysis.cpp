@@ -452,7 +452,9 @@ Solved solve_condition(const AeroSetup& su, const AeroelasticOptions& opt, const
   if (us && us->active() && start && fits(start->increments, out.problem->basis().samples() * su.solved_blades(), us->size()))
     out.problem->set_coefficient_increments(start->increments);
   PeriodicSolution s = out.problem->initial(c0, ct_guess);
-  if (warm && warm->lin.size() == 1 && out.lin.size() > 1) {
+  // From an identical-blade solution (solve_dissimilar, quasi-steady): its first solution, replicated.
+  const bool from_nominal = warm && warm->lin.size() == 1 && out.lin.size() > 1;
+  if (from_nominal) {
     s = replicate(*warm, out.lin, *out.problem);  // identical blades' solution for dissimilar ones
   } else if (warm && warm->sol.E.cols() == s.E.cols() && warm->sol.X.rows() == s.X.rows() && warm->sol.X.cols() == s.X.cols()) {
     // The blade response from the neighbouring solution; the inflow afresh from momentum theory at
@@ -487,9 +489,8 @@ Solved solve_condition(const AeroSetup& su, const AeroelasticOptions& opt, const
     out.problem = std::move(pb);
     return s1;
   };
-  // From an identical-blade solution (solve_dissimilar, quasi-steady) this linearisation is the first
-  // update: the nominal blades made the first solution.
-  const bool from_nominal = warm && warm->lin.size() == 1 && out.lin.size() > 1;
+  // From an identical-blade solution this linearisation is the first update: the nominal blades made
+  // the first solution.
   const int updates = from_nominal ? std::max(0, opt.relinearisations - 1) : opt.relinearisations;
   for (int k = 0; k < updates && s.converged; ++k) s = relinearise(s);
   if (su.wake && s.converged) {
