@@ -32,6 +32,21 @@ check "flight.json: converged with the wake" test "$(json "$tmp/f/flight.json" "
 check "wake.json: prescribed, 2 turns, 15 deg" \
   test "$(json "$tmp/f/wake.json" "int((not d['free']) and d['turns'] == 2 and d['azimuth_step_deg'] == 15)")" -eq 1
 
+# The UH-60A's trimmed forward flight (mu 0.149, propulsive trim) with the prescribed wake: its inboard
+# retreating side is past stall, where the frozen-wake Newton once stalled (inflow step 1.2e-3 after 120
+# updates); it converges (docs/aeroelastic.md, docs/vortex_wake.md).
+sed -e 's/^inflow: .*/inflow: {model: vortex_wake, free: false}/' -e "s|sonata: uh60a_blade.yaml|sonata: $src/layups/uh60a_blade.yaml|" \
+  "$src/layups/uh60a_rotor.yaml" > "$tmp/uh60a.yaml"
+"$cbm" flight "$tmp/uh60a.yaml" -o "$tmp/u" -q > "$tmp/stdout" 2> "$tmp/stderr"
+check "UH-60A prescribed-wake flight exits 0" test $? -eq 0
+check "UH-60A prescribed wake: trim and wake converged" \
+  test "$(json "$tmp/u/flight.json" "int(d['converged'] and d['wake']['converged'] and d['wake']['inflow_step'] <= 1e-4)")" -eq 1
+stalled=$(/usr/bin/python3 -c "import csv, sys
+rows = csv.DictReader(open(sys.argv[1]))
+print(sum(1 for r in rows if float(r['r']) < 0.35 and 180 <= float(r['psi_deg']) <= 300 and 14 < float(r['alpha_deg']) < 40))" \
+  "$tmp/u/flight_airloads.csv")
+check "UH-60A prescribed wake: inboard retreating side past stall ($stalled points)" test "$stalled" -gt 0
+
 # Bad wake keys: one line naming the file and the key.
 bad() {  # bad NAME INFLOW PATTERN
   sed "s/^inflow: .*/inflow: $2/" "$src/examples/rotors/caradonna_tung_hover.yaml" > "$tmp/bad.yaml"

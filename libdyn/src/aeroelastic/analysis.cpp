@@ -516,10 +516,11 @@ Solved solve_condition(const AeroSetup& su, const AeroelasticOptions& opt, const
   for (int k = 0; k < updates && s.converged; ++k) s = relinearise(s);
   if (su.wake && s.converged) {
     // The wake's outer iteration (wake_inflow.hpp), then once more about the mean loads with its field.
-    s = su.wake->couple(*out.problem, s);
-    if (opt.relinearisations > 0 && s.converged) {
+    const bool again = opt.relinearisations > 0;
+    s = su.wake->couple(*out.problem, s, again ? detail::WakePass::First : detail::WakePass::Only);
+    if (again && s.converged) {
       s = relinearise(s);  // replaces out.problem: not in the same expression as its use
-      s = su.wake->couple(*out.problem, s, true);
+      s = su.wake->couple(*out.problem, s, detail::WakePass::Again);
     }
   }
   if (us && us->active() && s.converged) {

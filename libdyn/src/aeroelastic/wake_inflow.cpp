@@ -10,6 +10,7 @@
 #include <Eigen/LU>
 
 #include "cbm/core/constants.hpp"
+#include "cbm/core/threads.hpp"
 #include "cbm/error.hpp"
 #include "numerics.hpp"
 
@@ -17,6 +18,19 @@ namespace cbm::dyn::detail {
 
 namespace {
 constexpr double kMinDamping = 1.0 / 64;  // least fraction of the frozen-wake Newton step taken [-]
+
+/// C x on the project's pool in fixed blocks of rows (the same sums whatever the number of threads): C is
+/// the dense influence map, (azimuths x stations)^2, and its products are most of the frozen-wake Newton.
+Eigen::VectorXd product(const Eigen::MatrixXd& C, const Eigen::VectorXd& x, int jobs) {
+  constexpr Eigen::Index kRows = 128;
+  Eigen::VectorXd y(C.rows());
+  const auto blocks = static_cast<std::size_t>((C.rows() + kRows - 1) / kRows);
+  parallel_for(blocks, jobs, [&](std::size_t b, int) {
+    const Eigen::Index r0 = static_cast<Eigen::Index>(b) * kRows, m = std::min(kRows, C.rows() - r0);
+    y.segment(r0, m).noalias() = C.middleRows(r0, m) * x;
+  });
+  return y;
+}
 }  // namespace
 
 namespace {
@@ -31,7 +45,7 @@ aero::WakeSpec per_update(aero::WakeSpec s, const WakeCouplingOptions& o) {
 
 WakeCoupling::WakeCoupling(const aero::WakeSpec& spec, const aero::WakeRotor& rotor, double root, std::string source,
                            WakeCouplingOptions options)
-    : wake_(per_update(spec, options), rotor, std::move(source)), root_(root), opt_(options) {}
+    : wake_(per_update(spec, options), rotor, std::move(source)), root_(root), jobs_(spec.jobs), opt_(options) {}
 
 Eigen::MatrixXd WakeCoupling::circulation(const PeriodicProblem& pb, const PeriodicSolution& s, int rows) {
   const BladeAero& b = pb.blade();
@@ -60,7 +74,7 @@ double WakeCoupling::thrust_coefficient(const PeriodicProblem& pb, const Periodi
   return ct / rows;
 }
 
-PeriodicSolution WakeCoupling::couple(const PeriodicProblem& pb, PeriodicSolution s, bool more) {
+PeriodicSolution WakeCoupling::couple(const PeriodicProblem& pb, PeriodicSolution s, WakePass pass) {
   const auto t0 = std::chrono::steady_clock::now();
   const BladeAero& b = pb.blade();
   const std::vector<AeroStation>& st = *b.stations;
@@ -88,7 +102,7 @@ PeriodicSolution WakeCoupling::couple(const PeriodicProblem& pb, PeriodicSolutio
   };
 
   WakeCouplingReport rep;
-  if (more) {  // the same condition once more (after a relinearisation): the history goes on
+  if (pass == WakePass::Again) {  // the same condition once more (after a relinearisation): the history goes on
     rep.iterations = report_.iterations;
     rep.inflow_history = report_.inflow_history;
     rep.geometry_history = report_.geometry_history;
@@ -118,15 +132,25 @@ PeriodicSolution WakeCoupling::couple(const PeriodicProblem& pb, PeriodicSolutio
     // gain grows with the spanwise resolution). Jacobian I - D C with D = d Gamma / d lambda of each
     // station (a difference), its azimuth blocks (the trailed vorticity's coupling along the blade; with
     // the whole matrix the iteration does no better at mu 0.3 on 32 azimuths).
-    const Eigen::MatrixXd C = wake_.lambda_influence();
+    if (it % std::max(1, opt_.influence_refresh) == 0 || influence_.rows() != n) influence_ = wake_.lambda_influence();
+    const Eigen::MatrixXd& C = influence_;
     const std::vector<std::vector<double>> field_old = field_.lambda;  // what s was solved with
     Eigen::VectorXd g = g0;
     constexpr double kStep = 1e-7;  // difference step of d Gamma / d lambda [-]
     constexpr int kNewton = 30;
-    constexpr double kNewtonTol = 1e-12;  // Newton step / peak circulation [-]
-    // The residual g - Gamma(lambda(g)) and the stations' d Gamma / d lambda at g.
-    auto residual = [&](const Eigen::VectorXd& gg, Eigen::VectorXd* d) {
-      const Eigen::VectorXd f = l_w + C * (gg - g0) - l_model;
+    // Where the frozen-wake solve stops: a Newton step below kNewtonTol of the peak circulation, or an
+    // inflow error (the residual times the largest self-influence C_ii) below a tenth of the coupling's
+    // tolerance or, while the outer iteration is still far off, below kInexact of its last proposed change
+    // (an inexact Newton: stalled stations make the iteration converge linearly, and a frozen wake that
+    // is about to be replaced need not be solved to round-off).
+    constexpr double kNewtonTol = 1e-10;
+    constexpr double kInexact = 0.05;
+    const double self = std::max(kTinyPositive, C.diagonal().cwiseAbs().maxCoeff());
+    const double inflow_goal = std::max(0.1 * opt_.tolerance, kInexact * std::min(last_proposed, 1.0));
+    // The residual g - Gamma(lambda(g)) and the stations' d Gamma / d lambda at g, from Cg = C (g - g0)
+    // (carried along the iteration: C is dense, n^2 per product).
+    auto residual = [&](const Eigen::VectorXd& gg, const Eigen::VectorXd& Cg, Eigen::VectorXd* d) {
+      const Eigen::VectorXd f = l_w + Cg - l_model;
       set_field(f);
       const Eigen::VectorXd gf = flat(circulation(pb, s, rows));
       if (d) {
@@ -135,42 +159,54 @@ PeriodicSolution WakeCoupling::couple(const PeriodicProblem& pb, PeriodicSolutio
       }
       return Eigen::VectorXd(gg - gf);
     };
-    Eigen::VectorXd d(n);
-    Eigen::VectorXd r = residual(g, &d);
+    Eigen::VectorXd d(n), Cg = Eigen::VectorXd::Zero(n);
+    Eigen::VectorXd r = residual(g, Cg, &d);
     for (int k = 0; k < kNewton; ++k) {
       Eigen::VectorXd step(n);
       for (int j = 0; j < rows; ++j) {
-        const Eigen::MatrixXd J =
-            Eigen::MatrixXd::Identity(ns, ns) - d.segment(j * ns, ns).asDiagonal() * C.block(j * ns, j * ns, ns, ns);
+        // Past stall (d Gamma / d lambda > 0: the lift falls as the angle of attack grows) the station's
+        // own trailed vorticity turns I - D C indefinite (1 - D C_ii < 0 with C_ii ~ 10-20: the post-stall
+        // lifting line has no unique local solution); those stations enter the Jacobian with no slope, so
+        // that the step is a substitution there and Newton elsewhere (the UH-60A's inboard retreating
+        // side at mu 0.15: the iteration stalled at 4e-4 of the circulation, now to 1e-14).
+        const Eigen::VectorXd dj = d.segment(j * ns, ns).cwiseMin(0.0);
+        const Eigen::MatrixXd J = Eigen::MatrixXd::Identity(ns, ns) - dj.asDiagonal() * C.block(j * ns, j * ns, ns, ns);
         step.segment(j * ns, ns) = J.partialPivLu().solve(-r.segment(j * ns, ns));
       }
-      // Backtracking: the azimuth blocks leave out the coupling between azimuths (the shed vorticity and
-      // the other blades), so a full step can overshoot where the wake passes close to the blade.
+      // Backtracking on the residual's 2-norm: the azimuth blocks leave out the coupling between azimuths
+      // (the shed vorticity and the other blades), so a full step can overshoot where the wake passes
+      // close to the blade. (On the largest entry a few stalled stations decide every step.)
       double a = 1.0;
-      Eigen::VectorXd g1 = g + step, d1(n), r1 = residual(g1, &d1);
-      for (int h = 0; h < 8 && !(r1.cwiseAbs().maxCoeff() < r.cwiseAbs().maxCoeff()); ++h) {
+      const Eigen::VectorXd Cs = product(C, step, jobs_);
+      Eigen::VectorXd g1 = g + step, d1(n), r1 = residual(g1, Cg + Cs, &d1);
+      for (int h = 0; h < 8 && !(r1.norm() < r.norm()); ++h) {
         a *= 0.5;
         g1 = g + a * step;
-        r1 = residual(g1, &d1);
+        r1 = residual(g1, Cg + a * Cs, &d1);
       }
-      if (!(r1.cwiseAbs().maxCoeff() < r.cwiseAbs().maxCoeff())) break;  // no way down: keep the best
-      g = g1, r = r1, d = d1;
-      if (a * step.cwiseAbs().maxCoeff() < kNewtonTol * g.cwiseAbs().maxCoeff()) break;
+      if (!(r1.norm() < r.norm())) break;  // no way down: keep the best
+      g = g1, r = r1, d = d1, Cg += a * Cs;
+      if (a * step.cwiseAbs().maxCoeff() < kNewtonTol * g.cwiseAbs().maxCoeff() || r.cwiseAbs().maxCoeff() * self < inflow_goal)
+        break;
     }
     // The frozen wake's solution lambda* (its own circulation g*), and part of the way to it from the
     // inflow the solution was solved with: a step in the inflow, so that circulation and inflow stay
     // consistent (a partial step in the circulation is not: the near wake's large influence turns it into
     // an overshoot of the inflow). The fraction starts at `relaxation` and halves whenever the proposed
     // change grows (the tip vortex's release point moves with the loading near the tip, and with it the
-    // next update's blade-vortex passage: a two-cycle undamped).
-    const Eigen::VectorXd lam_star = l_w + C * (g - g0);
+    // next update's blade-vortex passage: a two-cycle undamped); it grows back by `regrowth` (up to
+    // `relaxation`) whenever the change shrinks, so that one bad update does not slow all later ones.
+    const Eigen::VectorXd lam_star = l_w + Cg;
     Eigen::VectorXd f_old(n);
     for (int j = 0; j < rows; ++j)
       for (Eigen::Index i = 0; i < ns; ++i)
         f_old(j * ns + i) = field_old[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)];
     const Eigen::VectorXd total_old = l_model + f_old;
     const double proposed = (lam_star - total_old).cwiseAbs().maxCoeff();
-    if (proposed > last_proposed) damping = std::max(kMinDamping, 0.5 * damping);
+    if (proposed > last_proposed)
+      damping = std::max(kMinDamping, 0.5 * damping);
+    else if (proposed < last_proposed)
+      damping = std::min(opt_.relaxation, opt_.regrowth * damping);
     last_proposed = proposed;
     const double gamma_change = (g - g0).cwiseAbs().maxCoeff() / std::max(kTinyPositive, g.cwiseAbs().maxCoeff());
     const Eigen::MatrixXd& lw = w.lambda_i.at(0);
@@ -216,7 +252,10 @@ PeriodicSolution WakeCoupling::couple(const PeriodicProblem& pb, PeriodicSolutio
     rep.geometry_history.push_back(w.residuals.geometry);
     rep.periodic_residual = s.residual;
     rep.trim_residual = s.trim_residual;
-    if (s.converged && proposed <= opt_.tolerance && w.residuals.converged) {
+    // Converged: the solution's inflow is the frozen wake's answer to its own circulation (proposed), and
+    // the wake's inflow has stopped moving between updates (change), both within the pass's tolerance.
+    const double tol = pass == WakePass::First ? opt_.first_tolerance : opt_.tolerance;
+    if (s.converged && proposed <= tol && change <= tol && w.residuals.converged) {
       rep.converged = true;
       break;
     }

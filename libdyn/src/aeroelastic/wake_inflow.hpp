@@ -33,9 +33,18 @@ struct WakeCouplingOptions {
   int max_iterations = 60;          // outer iterations (wake updates) per couple() [-]
   int relaxations_per_update = 10;  // free-wake relaxation iterations per update at most (0: the spec's) [-]
   double tolerance = 1e-4;          // largest inflow change the frozen wake asks for at convergence [-]
-  double relaxation = 1.0;          // first share of the frozen wake's inflow change taken per update (halved
-                                    // whenever the change grows, as the wake tests' lifting line does) [-]
+  double first_tolerance = 1e-3;    // the same for a WakePass::First, which a relinearisation and a
+                                    // WakePass::Again follow [-]
+  double relaxation = 1.0;          // largest share of the frozen wake's inflow change taken per update: halved
+                                    // whenever the change grows, back up by `regrowth` whenever it shrinks [-]
+  double regrowth = 1.25;           // factor on the share after an update that lowered the change [-]
+  int influence_refresh = 4;        // the influence map is recomputed every this many updates (and at the
+                                    // first of each couple()): it steers the frozen-wake Newton, whose answer
+                                    // at the fixed point is the wake's own inflow whatever map steered it [-]
 };
+
+/// Which outer iteration of a condition a couple() is.
+enum class WakePass { Only, First, Again };
 
 class WakeCoupling {
  public:
@@ -48,9 +57,10 @@ class WakeCoupling {
 
   /// The outer iteration on `pb` from `s` (solved with the current field). Returns the last solution;
   /// report() says how it ended (converged false: a residual above its tolerance, or the periodic
-  /// solution failing). more: the same condition again (after a relinearisation), the report's
-  /// iterations, history and time go on.
-  PeriodicSolution couple(const PeriodicProblem& pb, PeriodicSolution s, bool more = false);
+  /// solution failing). pass: Only (to `tolerance`), First (to `first_tolerance`: a relinearisation and
+  /// an Again follow), Again (the same condition after a relinearisation, to `tolerance`: the report's
+  /// iterations, history and time go on).
+  PeriodicSolution couple(const PeriodicProblem& pb, PeriodicSolution s, WakePass pass = WakePass::Only);
 
   const WakeCouplingReport& report() const { return report_; }
 
@@ -64,8 +74,10 @@ class WakeCoupling {
  private:
   aero::VortexWake wake_;
   double root_ = 0.0;
+  int jobs_ = 0;  // threads of the influence-map products (the wake's own; 0: cbm::default_jobs())
   WakeCouplingOptions opt_;
   InflowField field_;
+  Eigen::MatrixXd influence_;    // the wake's influence map of the last refresh (lambda_influence)
   Eigen::MatrixXd last_lambda_;  // the wake's lambda_i of the last update (rows x stations)
   WakeCouplingReport report_;
 };
