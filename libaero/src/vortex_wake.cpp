@@ -29,6 +29,7 @@ struct VortexWake::State {
   bool has_result = false;
   int azimuths = 1;  // of the coupling's grid at the last update
   int jobs = 1;
+  Eigen::MatrixXd station_map;  // lambda_influence's v_z map of the slices, kept for its storage
 };
 
 namespace {
@@ -408,6 +409,12 @@ const WakeInflow& VortexWake::update(const LiftingLine& ll, const RotorFlow& flo
 }
 
 Eigen::MatrixXd VortexWake::lambda_influence() const {
+  Eigen::MatrixXd C;
+  lambda_influence(C);
+  return C;
+}
+
+void VortexWake::lambda_influence(Eigen::MatrixXd& C) const {
   if (!state_ || !state_->has_result) throw InputError(source_, "vortex wake", "no influence map before the first update");
   const Model& w = state_->model;
   const Topology& t = w.topo;
@@ -417,7 +424,8 @@ Eigen::MatrixXd VortexWake::lambda_influence() const {
     fail(source_, "inflow.memory_limit_mb",
          fmt::format("the influence map of {} unknowns needs {:.0f} MB, more than {:.0f} MB", L * nt * n, mb,
                      spec_.memory_limit_mb));
-  const Eigen::MatrixXd D = wake::station_influence(w, state_->jobs);  // v_z at slices from loading at slices
+  Eigen::MatrixXd& D = state_->station_map;  // v_z at slices from loading at slices
+  wake::station_influence(w, state_->jobs, D);
   // Loading at slice t from the coupling's samples, lambda at azimuth j from the slices (periodic cubic;
   // v_z does not turn with the blade frame).
   Eigen::MatrixXd Win = Eigen::MatrixXd::Zero(P, nt), Wout = Eigen::MatrixXd::Zero(nt, P);
@@ -429,7 +437,14 @@ Eigen::MatrixXd VortexWake::lambda_influence() const {
     const Stencil st = stencil(kTwoPi * j / nt, P);
     for (int k = 0; k < 4; ++k) Wout(j, st.index[static_cast<std::size_t>(k)]) += st.weight[static_cast<std::size_t>(k)];
   }
-  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(L * nt * n, L * nt * n);
+  // On the wake's own grid (forward flight: the coupling runs its harmonic balance there) both maps are
+  // the identity and C is -D, entry for entry (the same index (line, azimuth, station) on both sides).
+  if (P == nt && Win.isIdentity(1e-15) && Wout.isIdentity(1e-15)) {
+    C.resize(D.rows(), D.cols());
+    C.noalias() = -D;
+    return;
+  }
+  C.setZero(L * nt * n, L * nt * n);
   for (int a = 0; a < L; ++a)
     for (int b = 0; b < L; ++b)
       for (int i = 0; i < n; ++i)
@@ -442,7 +457,6 @@ Eigen::MatrixXd VortexWake::lambda_influence() const {
           for (int j = 0; j < nt; ++j)
             for (int jj = 0; jj < nt; ++jj) C((a * nt + j) * n + i, (b * nt + jj) * n + k) = c(j, jj);
         }
-  return C;
 }
 
 WakeGeometry VortexWake::geometry() const {

@@ -98,35 +98,46 @@ std::vector<std::vector<Eigen::Matrix3Xd>> station_velocities(const Model& w, co
   return out;
 }
 
-Eigen::MatrixXd station_influence(const Model& w, int jobs) {
+void station_influence(const Model& w, int jobs, Eigen::MatrixXd& D) {
   const Topology& t = w.topo;
   const int n = t.stations, times = static_cast<int>(w.loading.front().size());
   std::vector<SegmentSet> unit(static_cast<std::size_t>(t.slices));
   parallel_for(unit.size(), jobs,
                [&](std::size_t s, int) { build_segments(w, static_cast<int>(s), unit[s], SegmentUse::Influence); });
-  Eigen::MatrixXd D = Eigen::MatrixXd::Zero(t.lines * t.slices * n, t.lines * times * n);
-  parallel_for(static_cast<std::size_t>(D.rows()), jobs, [&](std::size_t row, int) {
+  // Every row is written whole below. The velocity buffers are each worker's own (per row they were
+  // three allocations of a segment count each, hundreds of kB: fresh pages every row).
+  D.resize(t.lines * t.slices * n, t.lines * times * n);
+  struct Buffers {
+    std::vector<double> vx, vy, vz;
+  };
+  std::vector<Buffers> buffers(static_cast<std::size_t>(std::max(1, jobs)));
+  parallel_for(static_cast<std::size_t>(D.rows()), jobs, [&](std::size_t row, int worker) {
     const int i = static_cast<int>(row) % n, ls = static_cast<int>(row) / n;
     const int line = ls / t.slices, s = ls % t.slices;
     const SegmentSet& set = unit[static_cast<std::size_t>(s)];
     const Vector3d& p =
         w.slices[static_cast<std::size_t>(line)][static_cast<std::size_t>(s)].stations[static_cast<std::size_t>(i)];
     const std::size_t all = set.segments.size();
-    std::vector<double> vx(all), vy(all), vz(all);
+    Buffers& buf = buffers[static_cast<std::size_t>(worker)];
+    buf.vx.resize(all), buf.vy.resize(all), buf.vz.resize(all);
+    double *vx = buf.vx.data(), *vy = buf.vy.data(), *vz = buf.vz.data();
     // As station_velocities: the lifting-line core floor for all but the own near-wake lattice.
     const std::size_t own = static_cast<std::size_t>(blade_of_line(t, line));
     const std::size_t n0 = set.near_begin[own], n1 = set.near_end[own];
-    segment_contributions(set.segments, 0, n0, p, vx.data(), vy.data(), vz.data(), w.lifting_line_core);
-    segment_contributions(set.segments, n0, n1, p, vx.data() + n0, vy.data() + n0, vz.data() + n0);
-    segment_contributions(set.segments, n1, all, p, vx.data() + n1, vy.data() + n1, vz.data() + n1, w.lifting_line_core);
+    segment_contributions(set.segments, 0, n0, p, vx, vy, vz, w.lifting_line_core);
+    segment_contributions(set.segments, n0, n1, p, vx + n0, vy + n0, vz + n0);
+    segment_contributions(set.segments, n1, all, p, vx + n1, vy + n1, vz + n1, w.lifting_line_core);
     const std::size_t b0 = set.bound_per_blade * own;
+    // Summed into a row of its own, then stored: D is column-major, and the terms' columns jump about
+    // (a store into D per term was a cache miss per term, most of the map's time).
+    Eigen::RowVectorXd acc = Eigen::RowVectorXd::Zero(D.cols());
     for (std::size_t j = 0; j < all; ++j) {
       if (j >= b0 && j < b0 + set.bound_per_blade) continue;  // the own bound vortex
       for (const StrengthTerm& term : set.terms[j])
-        if (term.index >= 0 && term.coef != 0.0) D(static_cast<Eigen::Index>(row), term.index) += term.coef * vz[j];
+        if (term.index >= 0 && term.coef != 0.0) acc(term.index) += term.coef * vz[j];
     }
+    D.row(static_cast<Eigen::Index>(row)) = acc;
   });
-  return D;
 }
 
 }  // namespace cbm::aero::wake

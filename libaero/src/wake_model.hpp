@@ -213,8 +213,9 @@ std::vector<std::vector<Eigen::Matrix3Xd>> station_velocities(const Model& w, co
 
 /// The linear map from the loading (columns: (line * times + t) * n + panel, times = loading rows per line)
 /// to v_z at the stations of every line and slice (rows: (line * slices + s) * n + station), for the
-/// geometry and roll-up of the model [Omega R per Omega R^2].
-Eigen::MatrixXd station_influence(const Model& w, int jobs);
+/// geometry and roll-up of the model [Omega R per Omega R^2], into D (its storage reused when it has the
+/// size: the map is tens of MB, and fresh pages for every refresh cost more than the sums in a VM).
+void station_influence(const Model& w, int jobs, Eigen::MatrixXd& D);
 
 /// wake_relaxation.cpp: relaxes the free wake in the field of the current loading.
 struct Relaxation {

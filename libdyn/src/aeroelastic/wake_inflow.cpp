@@ -132,7 +132,7 @@ PeriodicSolution WakeCoupling::couple(const PeriodicProblem& pb, PeriodicSolutio
     // gain grows with the spanwise resolution). Jacobian I - D C with D = d Gamma / d lambda of each
     // station (a difference), its azimuth blocks (the trailed vorticity's coupling along the blade; with
     // the whole matrix the iteration does no better at mu 0.3 on 32 azimuths).
-    if (it % std::max(1, opt_.influence_refresh) == 0 || influence_.rows() != n) influence_ = wake_.lambda_influence();
+    if (it % std::max(1, opt_.influence_refresh) == 0 || influence_.rows() != n) wake_.lambda_influence(influence_);
     const Eigen::MatrixXd& C = influence_;
     const std::vector<std::vector<double>> field_old = field_.lambda;  // what s was solved with
     Eigen::VectorXd g = g0;

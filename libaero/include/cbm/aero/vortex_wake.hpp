@@ -223,6 +223,8 @@ class VortexWake {
   /// Newton iterations (CAMRAD II's wake influence coefficients): d lambda_i / d Gamma with the wake frozen.
   /// Throws cbm::InputError before the first update, and when C would exceed memory_limit_mb.
   Eigen::MatrixXd lambda_influence() const;
+  /// The same into C, whose storage is reused when it has the size (a coupling that refreshes the map).
+  void lambda_influence(Eigen::MatrixXd& C) const;
 
   /// The geometry of the last update (empty before the first).
   WakeGeometry geometry() const;
