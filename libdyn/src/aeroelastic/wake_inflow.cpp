@@ -45,7 +45,10 @@ aero::WakeSpec per_update(aero::WakeSpec s, const WakeCouplingOptions& o) {
 
 WakeCoupling::WakeCoupling(const aero::WakeSpec& spec, const aero::WakeRotor& rotor, double root, std::string source,
                            WakeCouplingOptions options)
-    : wake_(per_update(spec, options), rotor, std::move(source)), root_(root), jobs_(spec.jobs), opt_(options) {}
+    : wake_(per_update(spec, options), rotor, std::move(source)),
+      root_(root),
+      jobs_(spec.jobs > 0 ? spec.jobs : default_jobs()),
+      opt_(options) {}
 
 Eigen::MatrixXd WakeCoupling::circulation(const PeriodicProblem& pb, const PeriodicSolution& s, int rows) {
   const BladeAero& b = pb.blade();

@@ -74,7 +74,7 @@ class WakeCoupling {
  private:
   aero::VortexWake wake_;
   double root_ = 0.0;
-  int jobs_ = 0;  // threads of the influence-map products (the wake's own; 0: cbm::default_jobs())
+  int jobs_ = 1;  // threads of the influence-map products (the wake's own, its 0 as cbm::default_jobs())
   WakeCouplingOptions opt_;
   InflowField field_;
   Eigen::MatrixXd influence_;    // the wake's influence map of the last refresh (lambda_influence)
