@@ -22,8 +22,9 @@
 #include "cbm/rotor/rotor_io.hpp"
 #include "cbm/cbm/blade_analysis.hpp"
 #include "cbm/rotor/blade_dyn.hpp"
+#include "bench_guard.hpp"
 
-int main(int argc, char** argv) {
+int bench_body(int argc, char** argv) {
   using clock = std::chrono::steady_clock;
   auto secs = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
   const std::string file = argc > 1 ? argv[1] : std::string(CBM_SOURCE_DIR) + "/layups/uh60a_rotor.yaml";
@@ -134,4 +135,8 @@ int main(int argc, char** argv) {
       "whole cbm flight %.3f s (target 5 s), manoeuvre %.3f s (target 10 s)\n",
       best_flight, best_qs, best_hover, best_cmd, rf.manoeuvre ? best_man : 0.0);
   return best_flight <= 1.0 && best_hover <= 1.0 && best_cmd <= 5.0 && (!rf.manoeuvre || best_man <= 10.0) ? 0 : 1;
+}
+
+int main(int argc, char** argv) {
+  return cbm::bench::guarded(argv[0], [&] { return bench_body(argc, argv); });
 }

@@ -69,6 +69,11 @@ double ns_per_step(const UnsteadyAirfoil& a, const std::vector<SectionInput>& in
 
 int main(int argc, char** argv) {
   const int repeats = argc > 1 ? std::atoi(argv[1]) : 7;
+  if (repeats < 1) {
+    std::fprintf(stderr, "bench_airfoil: error: the argument is the number of repeats (a whole number >= 1), not '%s'\n",
+                 argv[1]);
+    return 2;
+  }
   const std::filesystem::path table_file = std::filesystem::path(CBM_SOURCE_DIR) / "tests/aero/data/naca0012.c81";
   const C81Table table = read_c81(table_file);
   AirfoilDistribution blend;

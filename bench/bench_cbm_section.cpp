@@ -13,8 +13,9 @@
 #include "cbm/cbm/blade.hpp"
 #include "cbm/cbm/layup.hpp"
 #include "cbm/cbm/section_builder.hpp"
+#include "bench_guard.hpp"
 
-int main(int argc, char** argv) {
+int bench_body(int argc, char** argv) {
   cbm::use_single_threaded_blas();  // as the CLI: one BLAS thread per solve, stations in parallel
   cbm::keep_freed_memory();
   const std::string path = argc > 1 ? argv[1] : std::string(CBM_SOURCE_DIR) + "/layups/uh60a_r040.yaml";
@@ -67,4 +68,8 @@ int main(int argc, char** argv) {
                 cbm::read_blade(blade_path).stations.size(), jobs, median(times));
   }
   return 0;
+}
+
+int main(int argc, char** argv) {
+  return cbm::bench::guarded(argv[0], [&] { return bench_body(argc, argv); });
 }

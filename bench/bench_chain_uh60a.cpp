@@ -14,8 +14,9 @@
 #include "cbm/rotor/rotor_io.hpp"
 #include "cbm/cbm/blade_analysis.hpp"
 #include "cbm/rotor/blade_dyn.hpp"
+#include "bench_guard.hpp"
 
-int main(int argc, char** argv) {
+int bench_body(int argc, char** argv) {
   using clock = std::chrono::steady_clock;
   const std::string file = argc > 1 ? argv[1] : std::string(CBM_SOURCE_DIR) + "/layups/uh60a_rotor.yaml";
   const int threads = argc > 2 ? std::atoi(argv[2]) : 2;
@@ -48,4 +49,8 @@ int main(int argc, char** argv) {
   std::printf("best of 3 (%d threads): sections %.3f s, fan plot %.3f s, whole chain %.3f s (target 5 s)\n", threads,
               best_sections, best_fan, best_total);
   return best_total <= 5.0 ? 0 : 1;
+}
+
+int main(int argc, char** argv) {
+  return cbm::bench::guarded(argv[0], [&] { return bench_body(argc, argv); });
 }

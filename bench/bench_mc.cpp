@@ -23,6 +23,7 @@
 #include "cbm/mc/evaluate.hpp"
 #include "cbm/mc/run.hpp"
 #include "cbm/mc/stage.hpp"
+#include "bench_guard.hpp"
 
 namespace {
 
@@ -35,7 +36,7 @@ double wall_now() { return std::chrono::duration<double>(std::chrono::steady_clo
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int bench_body(int argc, char** argv) {
   using namespace cbm;
   const std::string file = argc > 1 ? argv[1] : std::string(CBM_SOURCE_DIR) + "/layups/uh60a_mc_material.yaml";
   const int samples = argc > 2 ? std::atoi(argv[2]) : 20;
@@ -125,4 +126,8 @@ int main(int argc, char** argv) {
       "throughput: %d samples, %d threads: %.2f s, %.3f s per sample (target 0.3 s on 2 cores), 1000 samples in %.1f min\n",
       samples, threads, best, best / samples, best / samples * 1000 / 60);
   return 0;
+}
+
+int main(int argc, char** argv) {
+  return cbm::bench::guarded(argv[0], [&] { return bench_body(argc, argv); });
 }

@@ -17,6 +17,7 @@
 #include "cbm/cbm/layup.hpp"
 #include "cbm/cbm/section_builder.hpp"
 #include "cbm/cbm/strength_svg.hpp"
+#include "bench_guard.hpp"
 
 namespace {
 
@@ -37,7 +38,7 @@ double median(std::vector<double> v) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int bench_body(int argc, char** argv) {
   cbm::use_single_threaded_blas();  // as the CLI (cli/main.cpp)
   cbm::keep_freed_memory();
   const std::string path = argc > 1 ? argv[1] : std::string(CBM_SOURCE_DIR) + "/layups/uh60a_r040.yaml";
@@ -93,4 +94,8 @@ int main(int argc, char** argv) {
   std::printf("  set-up + %d cases: cpu %.3f s, wall %.3f s (median of %d; target <= 0.3 s)  [checksum %.6g]\n", ncases, total_c,
               total_w, reps, checksum);
   return 0;
+}
+
+int main(int argc, char** argv) {
+  return cbm::bench::guarded(argv[0], [&] { return bench_body(argc, argv); });
 }

@@ -21,6 +21,7 @@
 #include "cbm/dyn/aeroelastic.hpp"
 #include "cbm/rotor/blade_dyn.hpp"
 #include "cbm/rotor/rotor_io.hpp"
+#include "bench_guard.hpp"
 
 namespace {
 
@@ -49,7 +50,7 @@ void print_flight(const char* what, const cbm::dyn::FlightResult& f, double t) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int bench_body(int argc, char** argv) {
   std::string file = std::string(CBM_SOURCE_DIR) + "/layups/uh60a_rotor.yaml";
   bool quick = false;
   for (int i = 1; i < argc; ++i) {
@@ -121,4 +122,8 @@ int main(int argc, char** argv) {
                  f, secs(a, clock_type::now()));
   }
   return 0;
+}
+
+int main(int argc, char** argv) {
+  return cbm::bench::guarded(argv[0], [&] { return bench_body(argc, argv); });
 }
