@@ -103,6 +103,13 @@ PeriodicSolution WakeCoupling::couple(const PeriodicProblem& pb, PeriodicSolutio
       for (Eigen::Index i = 0; i < ns; ++i)
         field_.lambda[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)] = f(j * ns + i);
   };
+  auto field_vector = [&] {
+    Eigen::VectorXd f(n);
+    for (int j = 0; j < rows; ++j)
+      for (Eigen::Index i = 0; i < ns; ++i)
+        f(j * ns + i) = field_.lambda[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)];
+    return f;
+  };
 
   WakeCouplingReport rep;
   if (pass == WakePass::Again) {  // the same condition once more (after a relinearisation): the history goes on
@@ -137,7 +144,7 @@ PeriodicSolution WakeCoupling::couple(const PeriodicProblem& pb, PeriodicSolutio
     // the whole matrix the iteration does no better at mu 0.3 on 32 azimuths).
     if (it % std::max(1, opt_.influence_refresh) == 0 || influence_.rows() != n) wake_.lambda_influence(influence_);
     const Eigen::MatrixXd& C = influence_;
-    const std::vector<std::vector<double>> field_old = field_.lambda;  // what s was solved with
+    const Eigen::VectorXd f_old = field_vector();  // what s was solved with
     Eigen::VectorXd g = g0;
     constexpr double kStep = 1e-7;  // difference step of d Gamma / d lambda [-]
     constexpr int kNewton = 30;
@@ -150,20 +157,20 @@ PeriodicSolution WakeCoupling::couple(const PeriodicProblem& pb, PeriodicSolutio
     constexpr double kInexact = 0.05;
     const double self = std::max(kTinyPositive, C.diagonal().cwiseAbs().maxCoeff());
     const double inflow_goal = std::max(0.1 * opt_.tolerance, kInexact * std::min(last_proposed, 1.0));
-    // The residual g - Gamma(lambda(g)) and the stations' d Gamma / d lambda at g, from Cg = C (g - g0)
-    // (carried along the iteration: C is dense, n^2 per product).
-    auto residual = [&](const Eigen::VectorXd& gg, const Eigen::VectorXd& Cg, Eigen::VectorXd* d) {
-      const Eigen::VectorXd f = l_w + Cg - l_model;
-      set_field(f);
-      const Eigen::VectorXd gf = flat(circulation(pb, s, rows));
-      if (d) {
-        set_field((f.array() + kStep).matrix());
-        *d = (flat(circulation(pb, s, rows)) - gf) / kStep;
-      }
+    // The residual g - Gamma(lambda(g)) from Cg = C (g - g0) (carried along the iteration: C is dense,
+    // n^2 per product), with Gamma(lambda(g)) in gf; and the stations' d Gamma / d lambda there, taken
+    // only at the points the iteration keeps (not at the backtracking's trials).
+    auto residual = [&](const Eigen::VectorXd& gg, const Eigen::VectorXd& Cg, Eigen::VectorXd& gf) {
+      set_field(l_w + Cg - l_model);
+      gf = flat(circulation(pb, s, rows));
       return Eigen::VectorXd(gg - gf);
     };
-    Eigen::VectorXd d(n), Cg = Eigen::VectorXd::Zero(n);
-    Eigen::VectorXd r = residual(g, Cg, &d);
+    auto slope = [&](const Eigen::VectorXd& Cg, const Eigen::VectorXd& gf) {
+      set_field(((l_w + Cg - l_model).array() + kStep).matrix());
+      return Eigen::VectorXd((flat(circulation(pb, s, rows)) - gf) / kStep);
+    };
+    Eigen::VectorXd Cg = Eigen::VectorXd::Zero(n), gf(n);
+    Eigen::VectorXd r = residual(g, Cg, gf), d = slope(Cg, gf);
     for (int k = 0; k < kNewton; ++k) {
       Eigen::VectorXd step(n);
       for (int j = 0; j < rows; ++j) {
@@ -181,14 +188,15 @@ PeriodicSolution WakeCoupling::couple(const PeriodicProblem& pb, PeriodicSolutio
       // close to the blade. (On the largest entry a few stalled stations decide every step.)
       double a = 1.0;
       const Eigen::VectorXd Cs = product(C, step, jobs_);
-      Eigen::VectorXd g1 = g + step, d1(n), r1 = residual(g1, Cg + Cs, &d1);
+      Eigen::VectorXd g1 = g + step, gf1(n), r1 = residual(g1, Cg + Cs, gf1);
       for (int h = 0; h < 8 && !(r1.norm() < r.norm()); ++h) {
         a *= 0.5;
         g1 = g + a * step;
-        r1 = residual(g1, Cg + a * Cs, &d1);
+        r1 = residual(g1, Cg + a * Cs, gf1);
       }
       if (!(r1.norm() < r.norm())) break;  // no way down: keep the best
-      g = g1, r = r1, d = d1, Cg += a * Cs;
+      g = g1, r = r1, Cg += a * Cs;
+      d = slope(Cg, gf1);
       if (a * step.cwiseAbs().maxCoeff() < kNewtonTol * g.cwiseAbs().maxCoeff() || r.cwiseAbs().maxCoeff() * self < inflow_goal)
         break;
     }
@@ -200,10 +208,6 @@ PeriodicSolution WakeCoupling::couple(const PeriodicProblem& pb, PeriodicSolutio
     // next update's blade-vortex passage: a two-cycle undamped); it grows back by `regrowth` (up to
     // `relaxation`) whenever the change shrinks, so that one bad update does not slow all later ones.
     const Eigen::VectorXd lam_star = l_w + Cg;
-    Eigen::VectorXd f_old(n);
-    for (int j = 0; j < rows; ++j)
-      for (Eigen::Index i = 0; i < ns; ++i)
-        f_old(j * ns + i) = field_old[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)];
     const Eigen::VectorXd total_old = l_model + f_old;
     const double proposed = (lam_star - total_old).cwiseAbs().maxCoeff();
     if (proposed > last_proposed)
